@@ -22,7 +22,10 @@ struct splitting {
                     double h) noexcept {
     const double l = momentum.norm();
     if (l == 0) return axis;
-    return (Eigen::AngleAxisd(l * inv.transverse * h, momentum / l) * axis).normalized();
+    // Rodrigues: a cos + (k x a) sin + k (k . a)(1 - cos), k = L / |L|.
+    const vec3 k = momentum / l;
+    const double angle = l * inv.transverse * h, c = std::cos(angle), s = std::sin(angle);
+    return (c * axis + s * k.cross(axis) + (1 - c) * k.dot(axis) * k).normalized();
   }
 
   /// Each sub-rotation by phi = t L_k / I_k is the rotation of the quaternion (1, u e_k) with
@@ -32,35 +35,54 @@ struct splitting {
   /// cosine, and one square root: the product of unnormalised factors is normalised once.
   static quaternion drift(const quaternion& q, const vec3& momentum, const vec3& inverse_principal,
                           double h) noexcept {
-    vec3 body = q.conjugate() * momentum;  // L in the body frame
-    double w = q.w(), v[3] = {q.x(), q.y(), q.z()};
+    quaternion out = q;
+    drift_lanes<1>(&out, &momentum, &inverse_principal, h);
+    return out;
+  }
+
+  /// The same for `Lanes` bodies at once, in place. Each body's five sub-rotations form a chain
+  /// of dependent operations; interleaving independent chains hides their latency.
+  template <int Lanes>
+  static void drift_lanes(quaternion* q, const vec3* momentum, const vec3* inverse_principal,
+                          double h) noexcept {
+    double w[Lanes], v[Lanes][3], body[Lanes][3];
+    for (int l = 0; l < Lanes; ++l) {
+      const vec3 b = q[l].conjugate() * momentum[l];  // L in the body frame
+      w[l] = q[l].w();
+      v[l][0] = q[l].x();
+      v[l][1] = q[l].y();
+      v[l][2] = q[l].z();
+      for (int k = 0; k < 3; ++k) body[l][k] = b[k];
+    }
     const auto turn = [&]<int k>(double t) {
       constexpr int a = (k + 1) % 3, b = (k + 2) % 3;
-      const double x = 0.5 * t * body[k] * inverse_principal[k];
-      const double u = x * (1 + x * x * (1.0 / 3));
-      // q <- q (1, u e_k) = (w - u v_k, v + u (w e_k + v x e_k)); v x e_k has v_b at a, -v_a at b.
-      const double w_next = w - u * v[k], va = v[a];
-      v[k] += u * w;
-      v[a] += u * v[b];
-      v[b] -= u * va;
-      w = w_next;
-      // L in the body frame turns by the inverse rotation, cos = (1 - u^2)/(1 + u^2),
-      // sin = 2u/(1 + u^2), in the plane of the other two axes.
-      const double u2 = u * u;
-      // 1/(1 + u^2): for |u| < 0.01 (a turn of 0.02 rad per step, beyond any usual DEM step) the
-      // alternating series to u^8 is the division to round-off, without its latency.
-      const double d = u2 < 1e-4 ? 1 - u2 * (1 - u2 * (1 - u2 * (1 - u2))) : 1 / (1 + u2);
-      const double c = (1 - u2) * d, s = 2 * u * d;
-      const double la = body[a], lb = body[b];
-      body[a] = c * la + s * lb;
-      body[b] = c * lb - s * la;
+      for (int l = 0; l < Lanes; ++l) {
+        const double x = 0.5 * t * body[l][k] * inverse_principal[l][k];
+        const double u = x * (1 + x * x * (1.0 / 3));
+        // q <- q (1, u e_k) = (w - u v_k, v + u (w e_k + v x e_k)); v x e_k: v_b at a, -v_a at b.
+        const double w_next = w[l] - u * v[l][k], va = v[l][a];
+        v[l][k] += u * w[l];
+        v[l][a] += u * v[l][b];
+        v[l][b] -= u * va;
+        w[l] = w_next;
+        // L in the body frame turns by the inverse rotation, cos = (1 - u^2)/(1 + u^2),
+        // sin = 2u/(1 + u^2), in the plane of the other two axes. For |u| < 0.01 (a turn of
+        // 0.02 rad per step, beyond any usual DEM step) the alternating series to u^8 is
+        // 1/(1 + u^2) to round-off, without the division's latency.
+        const double u2 = u * u;
+        const double d = u2 < 1e-4 ? 1 - u2 * (1 - u2 * (1 - u2 * (1 - u2))) : 1 / (1 + u2);
+        const double c = (1 - u2) * d, s = 2 * u * d;
+        const double la = body[l][a], lb = body[l][b];
+        body[l][a] = c * la + s * lb;
+        body[l][b] = c * lb - s * la;
+      }
     };
     turn.template operator()<0>(h / 2);
     turn.template operator()<1>(h / 2);
     turn.template operator()<2>(h);
     turn.template operator()<1>(h / 2);
     turn.template operator()<0>(h / 2);
-    return quaternion(w, v[0], v[1], v[2]).normalized();
+    for (int l = 0; l < Lanes; ++l) q[l] = quaternion(w[l], v[l][0], v[l][1], v[l][2]).normalized();
   }
 };
 
