@@ -20,12 +20,37 @@ struct splitting {
   /// Rotates the axis about L by |L| h / I_t (exact for the torque-free symmetric top).
   static vec3 drift(const vec3& axis, const vec3& momentum, const axial_inverse_inertia& inv,
                     double h) noexcept {
-    const double l = momentum.norm();
-    if (l == 0) return axis;
-    // Rodrigues: a cos + (k x a) sin + k (k . a)(1 - cos), k = L / |L|.
-    const vec3 k = momentum / l;
-    const double angle = l * inv.transverse * h, c = std::cos(angle), s = std::sin(angle);
-    return (c * axis + s * k.cross(axis) + (1 - c) * k.dot(axis) * k).normalized();
+    vec3 out = axis;
+    drift_lanes<1>(&out, &momentum, &inv, h);
+    return out;
+  }
+
+  /// The same for `Lanes` axes at once, in place (independent square roots overlap).
+  template <int Lanes>
+  static void drift_lanes(vec3* axis, const vec3* momentum, const axial_inverse_inertia* inv,
+                          double h) noexcept {
+    for (int l = 0; l < Lanes; ++l) {
+      // Rodrigues: a cos + (k x a) sin + k (k . a)(1 - cos), k = L / |L| (k = 0 when L = 0).
+      const double length = momentum[l].norm();
+      const vec3 k = momentum[l] * (length > 0 ? 1 / length : 0.0);
+      double c, s;
+      cos_sin(length * inv[l].transverse * h, c, s);
+      const vec3& a = axis[l];
+      axis[l] = (c * a + s * k.cross(a) + (1 - c) * k.dot(a) * k).normalized();
+    }
+  }
+
+  /// cos and sin of a turn. Below 0.02 rad (beyond any usual DEM step) their Taylor series to
+  /// the ninth power equal them to round-off, without the calls into libm.
+  static void cos_sin(double angle, double& c, double& s) noexcept {
+    if (std::abs(angle) < 0.02) {
+      const double a2 = angle * angle;
+      c = 1 - a2 / 2 * (1 - a2 / 12 * (1 - a2 / 30 * (1 - a2 / 56)));
+      s = angle * (1 - a2 / 6 * (1 - a2 / 20 * (1 - a2 / 42 * (1 - a2 / 72))));
+    } else {
+      c = std::cos(angle);
+      s = std::sin(angle);
+    }
   }
 
   /// Each sub-rotation by phi = t L_k / I_k is the rotation of the quaternion (1, u e_k) with
