@@ -10,14 +10,15 @@ function(pebble_strict_warnings target)
                                            -Wno-sign-conversion -Werror)
 endfunction()
 
-# pebble_add_test(<name> SOURCES <files...> [LABELS <labels...>] [LIBS <targets...>])
+# pebble_add_test(<name> SOURCES <files...> [LABELS <labels...>] [LIBS <targets...>]
+#                 [ARGS <arguments of the test run...>])
 # One executable per call; doctest's main comes from tests/support/main.cpp.
 function(pebble_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LABELS;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SOURCES;LABELS;LIBS;ARGS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE pebble_test_main ${ARG_LIBS})
   pebble_strict_warnings(${name})
-  add_test(NAME ${name} COMMAND ${name})
+  add_test(NAME ${name} COMMAND ${name} ${ARG_ARGS})
   if(ARG_LABELS)
     set_tests_properties(${name} PROPERTIES LABELS "${ARG_LABELS}")
   endif()

@@ -60,3 +60,13 @@ pebble_add_test(test_mass_properties SOURCES shape/mass_properties.cpp LABELS sh
 pebble_add_test(test_clump_dynamics SOURCES shape/clump_dynamics.cpp LABELS shape)
 pebble_add_test(test_rigid_rotation SOURCES verification/rigid_rotation.cpp LABELS verification)
 pebble_add_test(test_generators SOURCES shape/generators.cpp LABELS shape)
+
+# Stress tests: each executable runs twice, its fast cases in the normal run (label stress) and
+# its doctest suite "long" on demand (labels stress;long: `ctest -L long`; scripts/test.sh
+# leaves them out).
+foreach(suite stability extremes rest)
+  pebble_add_test(test_stress_${suite} SOURCES stress/${suite}.cpp LABELS stress
+                  ARGS --test-suite-exclude=long)
+  add_test(NAME test_stress_${suite}_long COMMAND test_stress_${suite} --test-suite=long)
+  set_tests_properties(test_stress_${suite}_long PROPERTIES LABELS "stress;long")
+endforeach()

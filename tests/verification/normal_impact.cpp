@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <support/bundle.hpp>
+#include <support/impact.hpp>
 #include <support/reference.hpp>
 #include <support/scenes.hpp>
 
@@ -13,47 +14,13 @@ namespace {
 
 using namespace pebble;
 
-struct measured_impact {
-  double max_overlap = 0, max_force = 0, contact_time = 0, restitution = 0;
-};
-
-/// Runs a head-on impact at approach speed v (sphere pair, or sphere on the rigid plane z = 0)
-/// with dt = contact_time_guess / steps_per_contact, measuring from positions and loads.
+/// The shared impact scene with dt = contact_time_guess / steps_per_contact.
 template <class Cfg>
-measured_impact run_impact(typename Cfg::contact law, const test::glass_and_wall& m, bool on_wall,
-                           double v, double contact_time_guess, double steps_per_contact) {
-  simulation<Cfg> sim(m.mats, law);
-  const double r = 0.005, gap = 1e-6;
-  std::uint32_t a, b = 0;
-  if (on_wall) {
-    a = sim.add(shape::sphere{r}, m.glass, {0, 0, r + gap}, {0, 0, -v});
-    sim.add_wall(wall::plane{{0, 0, 0}, {0, 0, 1}}, m.rigid);
-  } else {
-    a = sim.add(shape::sphere{r}, m.glass, {0, 0, 0}, {0.5 * v, 0, 0});
-    b = sim.add(shape::sphere{r}, m.glass, {2 * r + gap, 0, 0}, {-0.5 * v, 0, 0});
-  }
-  const double dt = contact_time_guess / steps_per_contact;
-  sim.time_step(dt);
-  const auto overlap = [&] {
-    return on_wall ? r - sim.position(a).z() : 2 * r - (sim.position(b) - sim.position(a)).norm();
-  };
-  measured_impact out;
-  double previous = overlap(), start = -1;
-  for (int k = 0; k < 100 * steps_per_contact; ++k) {
-    sim.step();
-    const double now = overlap();
-    out.max_overlap = std::max(out.max_overlap, now);
-    out.max_force = std::max(out.max_force, sim.force(a).norm());
-    if (previous <= 0 && now > 0) start = sim.time() - dt * now / (now - previous);
-    if (start >= 0 && previous > 0 && now <= 0) {
-      out.contact_time = sim.time() - dt * (-now) / (previous - now) - start;
-      break;
-    }
-    previous = now;
-  }
-  const double rebound = on_wall ? sim.velocity(a).z() : sim.velocity(b).x() - sim.velocity(a).x();
-  out.restitution = rebound / v;
-  return out;
+test::measured_impact impact(typename Cfg::contact law, const test::glass_and_wall& m, bool on_wall,
+                             double v, double contact_time_guess, double steps_per_contact) {
+  return test::run_impact<Cfg>(law, m.mats, m.glass,
+                               on_wall ? std::optional(m.rigid) : std::nullopt, v,
+                               contact_time_guess / steps_per_contact);
 }
 
 }  // namespace
@@ -73,7 +40,7 @@ TEST_CASE("undamped Hertz impact: peak overlap, peak force and contact time (Joh
       const hertz_impact expected = on_wall
                                         ? undamped_hertz_impact(e_star_wall, r, mass, v)
                                         : undamped_hertz_impact(e_star_pair, r / 2, mass / 2, v);
-      const measured_impact got = run_impact<test::bundle<contact::hertz_mindlin>>(
+      const test::measured_impact got = impact<test::bundle<contact::hertz_mindlin>>(
           {}, m, on_wall, v, expected.contact_time, 2000);
       CHECK(got.max_overlap == doctest::Approx(expected.max_overlap).epsilon(0.005));
       CHECK(got.max_force == doctest::Approx(expected.max_force).epsilon(0.005));
@@ -96,7 +63,7 @@ TEST_CASE_TEMPLATE("achieved restitution matches the clamp-aware reference for e
     SUBCASE("Hertz-Mindlin") {
       const auto ref =
           test::reference_impact(test::hertz_normal_law(e_star, r, mass, e), mass, v, guess);
-      const auto got = run_impact<test::bundle<contact::hertz_mindlin, rolling::none, Integrator>>(
+      const auto got = impact<test::bundle<contact::hertz_mindlin, rolling::none, Integrator>>(
           {}, m, true, v, guess, 4000);
       CHECK(std::abs(got.restitution - ref.restitution) <= 1e-3);
       if (k == 10) CHECK(ref.restitution == doctest::Approx(1.0).epsilon(1e-9));
@@ -106,7 +73,7 @@ TEST_CASE_TEMPLATE("achieved restitution matches the clamp-aware reference for e
       const contact::hookean law{.normal_stiffness = 2e5};
       const double t = M_PI / std::sqrt(2e5 / mass);
       const auto ref = test::reference_impact(test::hookean_normal_law(2e5, mass, e), mass, v, t);
-      const auto got = run_impact<test::bundle<contact::hookean, rolling::none, Integrator>>(
+      const auto got = impact<test::bundle<contact::hookean, rolling::none, Integrator>>(
           law, m, true, v, t, 4000);
       CHECK(std::abs(got.restitution - ref.restitution) <= 1e-3);
       if (k < 10) CHECK(ref.restitution > e);
