@@ -21,6 +21,12 @@ pebble_bed_unit(hertz_mindlin_none_euler PEBBLE_BENCH_CONTACT=hertz_mindlin PEBB
                 PEBBLE_BENCH_INTEGRATOR=symplectic_euler)
 pebble_bed_unit(hertz_mindlin_none_ledger PEBBLE_BENCH_CONTACT=hertz_mindlin PEBBLE_BENCH_ROLLING=none
                 PEBBLE_BENCH_LEDGER=true)
+# Run time against error of every simulator (docs/accuracy.md; bench/accuracy/run.sh).
+pebble_add_benchmark(bench_accuracy SOURCES accuracy/main.cpp)
+# The scene run side by side with LAMMPS (bench/lammps/compare.sh).
+pebble_add_benchmark(bench_lammps_scene SOURCES lammps/scene.cpp)
+# Spheres against clumps at the same bulk volume of material.
+pebble_add_benchmark(bench_cost_table SOURCES cost_table.cpp)
 get_property(bed_units DIRECTORY PROPERTY BUILDSYSTEM_TARGETS)
 foreach(target IN LISTS bed_units)
   if(target MATCHES "^bench_")

@@ -60,9 +60,9 @@ inline Eigen::Quaterniond orientation_for(const shape::clump& c, const Eigen::Qu
   return q * c.frame();
 }
 
-template <class Shape>
-void add_body(simulation<shaped_config<Shape>>& sim, const Shape& s, material_id m,
-              const placed_body& b, const vec3& velocity = vec3::Zero()) {
+template <class Sim, class Shape>
+void add_body(Sim& sim, const Shape& s, material_id m, const placed_body& b,
+              const vec3& velocity = vec3::Zero()) {
   if constexpr (std::is_same_v<Shape, shape::sphere>)
     sim.add(s, m, b.position, velocity);
   else

@@ -93,23 +93,11 @@ int main(int argc, char** argv) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   // Packing fraction by centre counting in a core region clear of the walls and of the free
-  // surface: phi = sum of the volumes of spheres whose centres lie inside / region volume.
-  double top = 0, core_solid = 0;
+  // surface by two diameters.
+  double top = 0;
   for (std::uint32_t i = 0; i < sim.size(); ++i)
     top = std::max(top, sim.position(i).z() + sim.radius(i));
-  std::vector<double> heights;
-  for (std::uint32_t i = 0; i < sim.size(); ++i) heights.push_back(sim.position(i).z());
-  std::sort(heights.begin(), heights.end());
-  const double surface = heights[heights.size() * 95 / 100];  // 95th percentile of centre heights
-  const double margin = 2 * d;
-  for (std::uint32_t i = 0; i < sim.size(); ++i) {
-    const auto& x = sim.position(i);
-    const double v = 4.0 / 3.0 * M_PI * std::pow(sim.radius(i), 3);
-    if (x.x() > margin && x.x() < box - margin && x.y() > margin && x.y() < box - margin &&
-        x.z() > margin && x.z() < surface - margin)
-      core_solid += v;
-  }
-  const double core_volume = (box - 2 * margin) * (box - 2 * margin) * (surface - 2 * margin);
+  const pebble::core_packing packing = pebble::core_packing_fraction(sim, box, 2 * d);
   const pebble::observables o = pebble::observe(sim);
   const pebble::vec3 floor_force = sim.wall_force(pebble::wall_id<pebble::wall::plane>{0});
   double weight = 0;
@@ -118,9 +106,8 @@ int main(int argc, char** argv) {
   examples::write_side_view(sim, box, top + d, opt.out / "side_view.svg");
   std::printf("pebble example 01: %zu glass beads poured into a %.0f mm box, %.2f s simulated\n",
               sim.size(), box * 1e3, sim.time());
-  std::printf("  packing fraction (core region)   %.3f\n",
-              core_volume > 0 ? core_solid / core_volume : 0.0);
-  std::printf("  bed height (95th pct centre)     %.1f mm\n", surface * 1e3);
+  std::printf("  packing fraction (core region)   %.3f\n", packing.fraction);
+  std::printf("  bed height (95th pct centre)     %.1f mm\n", packing.surface * 1e3);
   const double n = static_cast<double>(sim.size());
   std::printf(
       "  contacts per particle            %.2f\n",

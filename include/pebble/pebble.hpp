@@ -14,6 +14,7 @@
 #include <pebble/io/vtk_writer.hpp>
 #include <pebble/observe/every.hpp>
 #include <pebble/observe/observables.hpp>
+#include <pebble/observe/packing.hpp>
 #include <pebble/rolling/constant_torque.hpp>
 #include <pebble/rolling/none.hpp>
 #include <pebble/rolling/rvd.hpp>

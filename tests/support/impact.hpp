@@ -32,6 +32,7 @@ measured_impact run_impact(typename Cfg::contact law, const materials& mats, mat
     b = sim.add(shape::sphere{r}, body, {2 * r + gap, 0, 0}, {-0.5 * v, 0, 0});
   }
   sim.time_step(dt);
+  sim.on_warning([](const std::string&) {});  // callers choose coarse steps on purpose
   const auto overlap = [&] {
     return wall ? r - sim.position(a).z() : 2 * r - (sim.position(b) - sim.position(a)).norm();
   };
@@ -52,6 +53,26 @@ measured_impact run_impact(typename Cfg::contact law, const materials& mats, mat
   const double rebound = wall ? sim.velocity(a).z() : sim.velocity(b).x() - sim.velocity(a).x();
   out.restitution = rebound / v;
   return out;
+}
+
+/// A sphere of `radius` hitting the plane z = 0 at normal speed vn and tangential speed vt
+/// along x, without spin; returns its velocity and angular velocity once it has left.
+struct oblique_outcome {
+  vec3 velocity, angular_velocity;
+};
+
+template <class Cfg>
+oblique_outcome run_oblique(typename Cfg::contact law, const materials& mats, material_id body,
+                            material_id wall, double vn, double vt, double dt,
+                            double radius = 0.005) {
+  simulation<Cfg> sim(mats, law);
+  const double r = radius;
+  sim.add(shape::sphere{r}, body, {0, 0, r + 2e-5 * r}, {vt, 0, -vn});
+  sim.add_wall(wall::plane{{0, 0, 0}, {0, 0, 1}}, wall);
+  sim.time_step(dt);
+  sim.on_warning([](const std::string&) {});
+  while (sim.position(0).z() < r + 4e-5 * r) sim.step();
+  return {sim.velocity(0), sim.angular_velocity(0)};
 }
 
 }  // namespace pebble::test

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <support/bundle.hpp>
+#include <support/impact.hpp>
 #include <support/reference.hpp>
 
 namespace {
@@ -45,13 +46,8 @@ TEST_CASE_TEMPLATE("oblique impact in gross sliding: rebound spin and tangential
             .restitution;
   }
 
-  simulation<test::bundle<Contact>> sim(mats, law);
-  sim.add(shape::sphere{r}, glass, {0, 0, r + 1e-7}, {vt, 0, -vn});
-  sim.add_wall(wall::plane{{0, 0, 0}, {0, 0, 1}}, rigid);
-  sim.time_step(contact_time / 4000);
-  while (sim.position(0).z() < r + 2e-7) sim.step();
-
-  const vec3 v = sim.velocity(0), w = sim.angular_velocity(0);
+  const auto [v, w] = test::run_oblique<test::bundle<Contact>>(law, mats, glass, rigid, vn, vt,
+                                                               contact_time / 4000);
   const double normal_impulse = mass * (1 + achieved) * vn;
   // The normal rebound is the reference's; the tangential change is mu times the normal impulse.
   CHECK(v.z() == doctest::Approx(achieved * vn).epsilon(1e-3));

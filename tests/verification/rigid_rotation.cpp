@@ -8,51 +8,13 @@
 #include <cmath>
 #include <support/bundle.hpp>
 #include <support/free_top.hpp>
+#include <support/top_run.hpp>
 #include <vector>
 
 namespace {
 
 using namespace pebble;
 using quaternion = Eigen::Quaterniond;
-
-struct top_run {
-  double energy_drift = 0;       ///< max |E - E0| / E0
-  double momentum_drift = 0;     ///< max |L - L0| / |L0|
-  double norm_error = 0;         ///< max ||q| - 1|
-  double orientation_error = 0;  ///< angle between the final orientation and the exact one [rad]
-};
-
-/// A single clump with principal moments diag(1, 2, 3) (supplied), no contacts, no gravity,
-/// run for `periods` periods of the body angular velocity at `steps_per_period`.
-template <class Rotation>
-top_run run_top(double w1, double w3, double periods, int steps_per_period) {
-  const vec3 moments(1, 2, 3);
-  const test::free_top exact(moments, w1, w3);
-  materials mats;
-  const auto m = mats.add({.density = 1, .young_modulus = 1e7, .poisson_ratio = 0.3});
-  mats.pair(m, m, {.restitution = 1});
-  simulation<test::shaped<shape::clump, Rotation>> sim(mats);
-  const shape::clump top("top", {{vec3::Zero(), 0.1}},
-                         shape::mass_properties{1, vec3::Zero(), moments.asDiagonal()});
-  const quaternion q0 = exact.orientation(0);
-  sim.add(top, m, vec3::Zero(), q0, vec3::Zero(), q0 * exact.body_angular_velocity(0));
-  const double period = exact.period();
-  const long steps = std::lround(periods * steps_per_period);
-  sim.time_step(period / steps_per_period);
-  sim.on_warning([](const std::string&) {});
-  const vec3 l0 = sim.angular_momentum(0);
-  top_run r;
-  for (long k = 0; k < steps; ++k) {
-    sim.step();
-    const double e = observe(sim).kinetic_rotational;
-    r.energy_drift = std::max(r.energy_drift, std::abs(e - exact.energy()) / exact.energy());
-    r.momentum_drift =
-        std::max(r.momentum_drift, (sim.angular_momentum(0) - l0).norm() / l0.norm());
-    r.norm_error = std::max(r.norm_error, std::abs(sim.orientation(0).norm() - 1));
-  }
-  r.orientation_error = sim.orientation(0).angularDistance(exact.orientation(sim.time()));
-  return r;
-}
 
 }  // namespace
 
@@ -61,7 +23,7 @@ template <class Rotation>
 std::vector<double> observed_orders(double w3, int n) {
   std::vector<double> error, order;
   for (int k = 0; k < 4; ++k)
-    error.push_back(run_top<Rotation>(1.0, w3, 1, n << k).orientation_error);
+    error.push_back(test::run_top<Rotation>(1.0, w3, 1, n << k).orientation_error);
   for (std::size_t k = 1; k < error.size(); ++k)
     order.push_back(std::log2(error[k - 1] / error[k]));
   return order;
@@ -69,13 +31,13 @@ std::vector<double> observed_orders(double w3, int n) {
 
 TEST_CASE("torque-free asymmetric top, I = diag(1, 2, 3), against the Jacobi elliptic solution") {
   SUBCASE("splitting: bounded energy error, exact L, unit quaternion, second order") {
-    const auto r = run_top<integrate::rotation::splitting>(1.0, 1.0, 100, 200);
+    const auto r = test::run_top<integrate::rotation::splitting>(1.0, 1.0, 100, 200);
     CHECK(r.energy_drift < 1e-5);  // measured 4.2e-6
     CHECK(r.momentum_drift < 1e-14);
     CHECK(r.norm_error < 1e-15);
     CHECK(r.orientation_error < 0.05);  // after 100 periods; 0.031 rad measured
     // Bounded, not drifting: the largest error over 100 periods is that of the first 10.
-    const auto first = run_top<integrate::rotation::splitting>(1.0, 1.0, 10, 200);
+    const auto first = test::run_top<integrate::rotation::splitting>(1.0, 1.0, 10, 200);
     CHECK(r.energy_drift < 1.5 * first.energy_drift);
     for (double p : observed_orders<integrate::rotation::splitting>(1.0, 50))
       CHECK(std::abs(p - 2) < 0.1);
@@ -83,15 +45,15 @@ TEST_CASE("torque-free asymmetric top, I = diag(1, 2, 3), against the Jacobi ell
   SUBCASE("near the separatrix (the flip about the intermediate axis)") {
     // w3 = 0.58 puts M^2 within 1 % of 2 E I2: k = 0.99, the period is 2.7 times the first case.
     // The orientation is sensitive there: 1600 steps per period keep 10 periods within 0.05 rad.
-    const auto r = run_top<integrate::rotation::splitting>(1.0, 0.58, 10, 1600);
+    const auto r = test::run_top<integrate::rotation::splitting>(1.0, 0.58, 10, 1600);
     CHECK(r.energy_drift < 1e-5);
     CHECK(r.orientation_error < 0.05);
     for (double p : observed_orders<integrate::rotation::splitting>(0.58, 200))
       CHECK(std::abs(p - 2) < 0.1);
   }
   SUBCASE("Favier's direction cosines and the explicit quaternion: first order, energy not kept") {
-    const auto d = run_top<integrate::rotation::direction_cosines>(1.0, 1.0, 100, 200);
-    const auto x = run_top<integrate::rotation::explicit_quaternion>(1.0, 1.0, 100, 200);
+    const auto d = test::run_top<integrate::rotation::direction_cosines>(1.0, 1.0, 100, 200);
+    const auto x = test::run_top<integrate::rotation::explicit_quaternion>(1.0, 1.0, 100, 200);
     CHECK(d.energy_drift > 0.01);  // measured 0.13
     CHECK(x.energy_drift > 0.1);   // measured 1.5: it drifts to the top's most energetic state
     CHECK(d.norm_error < 1e-15);   // both renormalise
