@@ -232,7 +232,9 @@ double bed_cost(const std::string& name, const Shape& s, double spacing) {
 }
 
 /// A cylinder (flat ends: its edges are never reached, the volume tends to that of a capsule)
-/// and a prolate spheroid, both of length 2 d, inscribed with n elements.
+/// and a prolate spheroid, both of length 2 d, inscribed with n elements; the cost of a bed
+/// of the cylinder clumps. (A bed of the spheroid clumps is not timed: their end elements
+/// shrink with n, and the time step with them, so their cost is that of the smallest element.)
 void shape_table(std::ofstream& csv) {
   const double d = 0.01;
   const std::pair<std::string, shape::generate::profile> solids[] = {
@@ -243,9 +245,10 @@ void shape_table(std::ofstream& csv) {
       const std::string name = solid_name + "-" + std::to_string(n);
       const shape::axisymmetric_clump c = shape::generate::inscribe(name, solid, n);
       const shape::generate::fidelity fit = shape::generate::measure(c, solid);
-      const double cost = bed_cost("accuracy_" + name, c, 2.3 * d);
       csv << solid_name << ',' << n << ',' << fit.volume_error << ',' << fit.surface_deviation / d
-          << ',' << cost << '\n';
+          << ',';
+      if (solid_name == "cylinder") csv << bed_cost("accuracy_" + name, c, 2.3 * d);
+      csv << '\n';
       csv.flush();
     }
 }

@@ -91,8 +91,11 @@ def shape(data, out):
                     label=f"{solid}: |volume error|")
         ax.semilogy(n, [float(r["surface_deviation_over_diameter"]) for r in curve], "s:",
                     label=f"{solid}: surface deviation / diameter")
-        twin.plot(n, [float(r["ns_per_body_step"]) for r in curve], "^--", alpha=0.6,
-                  label=f"{solid}: ns per body-step")
+        timed = [r for r in curve if r["ns_per_body_step"]]
+        if timed:
+            twin.plot([int(r["elements"]) for r in timed],
+                      [float(r["ns_per_body_step"]) for r in timed], "^--", alpha=0.6,
+                      label=f"{solid}: ns per body-step")
     ax.set_xlabel("elements")
     ax.grid(True, which="both", alpha=0.3)
     twin.set_ylabel("ns per body-step (settled bed of 500)")

@@ -2,11 +2,12 @@
 # pebble and LAMMPS side by side on the scene of bench/lammps/scene.cpp (docs/benchmarks.md):
 # particle-steps per second of both, one and two MPI ranks for LAMMPS, and the settled state
 # (mean body height, kinetic energy) of LAMMPS against the scatter of pebble over seeds.
-#   bash bench/lammps/compare.sh [steps] [seeds]
+#   bash bench/lammps/compare.sh [steps] [seeds] [shapes]
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 steps=${1:-20000}
 seeds=${2:-3}
+shapes=${3:-sphere tri}
 work=out/lammps
 bash scripts/install_deps.sh
 if ! command -v lmp >/dev/null; then
@@ -17,7 +18,7 @@ cmake --build build -j "$(nproc)" --target bench_lammps_scene
 mkdir -p "$work"
 mpi=(mpirun --allow-run-as-root --oversubscribe)
 
-for shape in sphere tri; do
+for shape in $shapes; do
   elements=1; [ "$shape" = tri ] && elements=3
   for seed in $(seq 1 "$seeds"); do
     ./build/bench/bench_lammps_scene "$shape" "$seed" "$work" "$steps" >"$work/pebble_${shape}_${seed}.txt"

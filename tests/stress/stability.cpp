@@ -141,22 +141,23 @@ TEST_CASE_TEMPLATE_DEFINE("largest stable step, and the failure beyond it", P, s
 }
 TEST_CASE_TEMPLATE_APPLY(stable_step, combinations);
 
-TEST_CASE_TEMPLATE_DEFINE("energy of the elastic crystal stays bounded at 0.2 T_R", P, drift) {
-  const long steps = 20000;
+/// Runs the crystal for `steps` at 0.2 T_R and checks the largest energy deviation against bound.
+template <class P>
+void check_energy_deviation(long steps, double bound) {
   const double deviation = energy_deviation<typename P::config>(steps);
   MESSAGE(P::contact::name, " + ", P::integrator::name, ": largest energy deviation ", deviation,
           " over ", steps, " steps");
-  CHECK(deviation < P::bounds.deviation_short);
+  CHECK(deviation < bound);
+}
+
+TEST_CASE_TEMPLATE_DEFINE("energy of the elastic crystal stays bounded at 0.2 T_R", P, drift) {
+  check_energy_deviation<P>(20000, P::bounds.deviation_short);
 }
 TEST_CASE_TEMPLATE_APPLY(drift, combinations);
 
 TEST_SUITE("long") {
   TEST_CASE_TEMPLATE_DEFINE("energy of the elastic crystal over a million steps", P, long_drift) {
-    const long steps = 1000000;
-    const double deviation = energy_deviation<typename P::config>(steps);
-    MESSAGE(P::contact::name, " + ", P::integrator::name, ": largest energy deviation ", deviation,
-            " over ", steps, " steps");
-    CHECK(deviation < P::bounds.deviation_long);
+    check_energy_deviation<P>(1000000, P::bounds.deviation_long);
   }
   TEST_CASE_TEMPLATE_APPLY(long_drift, combinations);
 }
