@@ -40,9 +40,10 @@ void row(const std::string& label, const std::string& cache, const Shape& s, std
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const observables o = observe(sim);
-  std::printf("| %s | %zu | %zu | %zu | %.2f | %.3f | %.4f |\n", label.c_str(), sim.size(),
+  const double body_steps = static_cast<double>(sim.size()) * simulated / sim.time_step();
+  std::printf("| %s | %zu | %zu | %zu | %.2f | %.3f | %.0f |\n", label.c_str(), sim.size(),
               sim.size() * elements_per_body, o.particle_contacts + o.wall_contacts, wall,
-              simulated / wall, wall / simulated / static_cast<double>(sim.size()) * 1e6);
+              simulated / wall, wall / body_steps * 1e9);
   std::fflush(stdout);
 }
 
@@ -52,7 +53,7 @@ int main() {
   const double volume = static_cast<double>(spheres) * M_PI / 6 * diameter * diameter * diameter;
   std::printf(
       "| bodies | N | elements | contacts | wall time for %.2f s [s] | simulated s per "
-      "wall s | wall s per simulated s per body [us] |\n|---|---|---|---|---|---|---|\n",
+      "wall s | ns per body-step |\n|---|---|---|---|---|---|---|\n",
       simulated);
   const shape::sphere sphere{diameter / 2};
   const double sphere_spacing = 1.1 * diameter;

@@ -242,6 +242,8 @@ void shape_table(std::ofstream& csv) {
       {"spheroid", shape::generate::spheroid(d, d / 2)}};
   for (const auto& [solid_name, solid] : solids)
     for (int n : {1, 2, 3, 5, 10, 20}) {
+      // Two to four spheres inscribed in the spheroid do not reach each other: no body.
+      if (solid_name == "spheroid" && n > 1 && n < 5) continue;
       const std::string name = solid_name + "-" + std::to_string(n);
       const shape::axisymmetric_clump c = shape::generate::inscribe(name, solid, n);
       const shape::generate::fidelity fit = shape::generate::measure(c, solid);
