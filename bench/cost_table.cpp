@@ -18,22 +18,17 @@ namespace {
 
 using namespace pebble;
 
-constexpr double diameter = 0.01, simulated = 0.05;
+constexpr double diameter = bench::bead_diameter, simulated = 0.05;
 constexpr std::size_t spheres = 2000;
 
 template <class Rolling, class Shape>
 void row(const std::string& label, const std::string& cache, const Shape& s, std::size_t n,
          double spacing, std::size_t elements_per_body) {
-  const bench::shaped_bed bed = bench::settled_shaped_bed(cache, s, n, spacing);
-  bench::bed_materials m;
-  simulation<
-      test::bundle<contact::hertz_mindlin, Rolling, integrate::velocity_verlet, false, Shape>>
-      sim(m.mats);
-  bench::add_box(sim, bed.box, m.wall);
-  for (const auto& b : bed.bodies) bench::add_body(sim, s, m.glass, b);
-  sim.gravity({0, 0, -9.81});
-  sim.time_step(0.2 * sim.rayleigh_time_step());
-  sim.skin(0.1 * diameter);
+  using config =
+      test::bundle<contact::hertz_mindlin, Rolling, integrate::velocity_verlet, false, Shape>;
+  const bench::bed_materials m;
+  auto sim =
+      bench::load_shaped<Shape, config>(bench::settled_shaped_bed(cache, s, n, spacing), s, m);
   sim.run(100 * sim.time_step());
   const auto start = std::chrono::steady_clock::now();
   sim.run(simulated);

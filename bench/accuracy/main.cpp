@@ -68,6 +68,18 @@ struct glass_pair {
   }
 };
 
+template <class Contact, class Integrator>
+struct law_and_integrator {};
+
+/// Calls f(law_and_integrator<C, I>{}) for every contact law C and integrator I.
+template <class F>
+void for_each_law_and_integrator(F&& f) {
+  f(law_and_integrator<contact::hookean, integrate::velocity_verlet>{});
+  f(law_and_integrator<contact::hookean, integrate::symplectic_euler>{});
+  f(law_and_integrator<contact::hertz_mindlin, integrate::velocity_verlet>{});
+  f(law_and_integrator<contact::hertz_mindlin, integrate::symplectic_euler>{});
+}
+
 // --- binary impact -------------------------------------------------------------------------
 
 /// Contact time and peak force of the undamped impact against the closed forms (Hertz:
@@ -217,14 +229,8 @@ void bulk_curve(std::ofstream& csv, int seeds) {
 /// ns per body-step of a settled bed of 500 bodies of shape s, timed over 2000 steps.
 template <class Shape>
 double bed_cost(const std::string& name, const Shape& s, double spacing) {
-  const bench::shaped_bed bed = bench::settled_shaped_bed(name, s, 500, spacing);
-  bench::bed_materials m;
-  simulation<bench::shaped_config<Shape>> sim(m.mats);
-  bench::add_box(sim, bed.box, m.wall);
-  for (const auto& b : bed.bodies) bench::add_body(sim, s, m.glass, b);
-  sim.gravity({0, 0, -9.81});
-  sim.time_step(0.2 * sim.rayleigh_time_step());
-  sim.skin(0.1 * bench::bead_diameter);
+  const bench::bed_materials m;
+  auto sim = bench::load_shaped(bench::settled_shaped_bed(name, s, 500, spacing), s, m);
   sim.run(100 * sim.time_step());
   const auto start = clock_type::now();
   for (int k = 0; k < 2000; ++k) sim.step();
@@ -265,18 +271,18 @@ int main(int argc, char** argv) {
     std::ofstream csv(out / "impact.csv");
     csv << "simulator,dt_over_rayleigh,seconds,error,restitution_error,contact_time_error,"
            "peak_force_error\n";
-    impact_curve<contact::hookean, integrate::velocity_verlet>(csv);
-    impact_curve<contact::hookean, integrate::symplectic_euler>(csv);
-    impact_curve<contact::hertz_mindlin, integrate::velocity_verlet>(csv);
-    impact_curve<contact::hertz_mindlin, integrate::symplectic_euler>(csv);
+    for_each_law_and_integrator(
+        [&]<class Contact, class Integrator>(law_and_integrator<Contact, Integrator>) {
+          impact_curve<Contact, Integrator>(csv);
+        });
   }
   {
     std::ofstream csv(out / "oblique.csv");
     csv << "simulator,dt_over_rayleigh,seconds,error,spin_error,tangential_restitution_error\n";
-    oblique_curve<contact::hookean, integrate::velocity_verlet>(csv);
-    oblique_curve<contact::hookean, integrate::symplectic_euler>(csv);
-    oblique_curve<contact::hertz_mindlin, integrate::velocity_verlet>(csv);
-    oblique_curve<contact::hertz_mindlin, integrate::symplectic_euler>(csv);
+    for_each_law_and_integrator(
+        [&]<class Contact, class Integrator>(law_and_integrator<Contact, Integrator>) {
+          oblique_curve<Contact, Integrator>(csv);
+        });
   }
   {
     std::ofstream csv(out / "rotation.csv");

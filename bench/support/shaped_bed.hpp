@@ -130,11 +130,10 @@ shaped_bed settled_shaped_bed(const std::string& name, const Shape& s, std::size
   return bed;
 }
 
-/// A simulator of shape S holding the bed.
-template <class Shape>
-simulation<shaped_config<Shape>> load_shaped(const shaped_bed& bed, const Shape& s,
-                                             const bed_materials& m) {
-  simulation<shaped_config<Shape>> sim(m.mats);
+/// A simulator of shape S holding the bed (of configuration Config: rolling none by default).
+template <class Shape, class Config = shaped_config<Shape>>
+simulation<Config> load_shaped(const shaped_bed& bed, const Shape& s, const bed_materials& m) {
+  simulation<Config> sim(m.mats);
   add_box(sim, bed.box, m.wall);
   for (const auto& b : bed.bodies) add_body(sim, s, m.glass, b);
   sim.gravity({0, 0, -9.81});

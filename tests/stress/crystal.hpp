@@ -18,12 +18,17 @@ struct crystal_spec {
   unsigned seed = 1;
 };
 
-/// Glass of PHYSICS.md with e = 1 and no friction, particle on particle and on the walls.
-inline materials elastic_glass(material_id& glass) {
+/// Glass of PHYSICS.md, one material for particles and walls, with the given pair parameters.
+inline materials glass_with(const pair_parameters& pair, material_id& glass) {
   materials mats;
   glass = mats.add({.density = 2500, .shear_modulus = 8.31e7, .poisson_ratio = 0.3});
-  mats.pair(glass, glass, {.restitution = 1, .friction = 0, .rolling_friction = 0});
+  mats.pair(glass, glass, pair);
   return mats;
+}
+
+/// The crystal's glass: e = 1, no friction.
+inline materials elastic_glass(material_id& glass) {
+  return glass_with({.restitution = 1, .friction = 0, .rolling_friction = 0}, glass);
 }
 
 /// The law under test with its parameters: Hookean stiffness from the spec's speed (an impact

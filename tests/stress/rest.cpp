@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <random>
+#include <stress/crystal.hpp>
 #include <support/bundle.hpp>
 
 namespace {
@@ -15,16 +16,6 @@ namespace {
 using namespace pebble;
 
 constexpr double radius = 0.005, g = 9.81;
-
-materials glass_with(double restitution, double friction, double rolling_friction,
-                     material_id& glass) {
-  materials mats;
-  glass = mats.add({.density = 2500, .shear_modulus = 8.31e7, .poisson_ratio = 0.3});
-  mats.pair(
-      glass, glass,
-      {.restitution = restitution, .friction = friction, .rolling_friction = rolling_friction});
-  return mats;
-}
 
 /// A rod of n element spheres of 5 mm spaced 5 mm along its axis, laid along world x.
 template <class Shape>
@@ -55,7 +46,8 @@ void add_along_x(Simulation& sim, const Shape& s, material_id m, const vec3& x) 
 template <class Shape, class Config = test::shaped<Shape>>
 simulation<Config> rods_side_by_side(double restitution, double friction, bool squeezed = true) {
   material_id glass{};
-  simulation<Config> sim(glass_with(restitution, friction, 0, glass));
+  simulation<Config> sim(
+      test::glass_with({.restitution = restitution, .friction = friction}, glass));
   const Shape r = rod<Shape>(20);
   const double squeeze = squeezed ? 2e-5 : 0.0;
   add_along_x(sim, r, glass, {0, 0, radius - squeeze});
@@ -69,13 +61,12 @@ simulation<Config> rods_side_by_side(double restitution, double friction, bool s
   return sim;
 }
 
+/// Kinetic + contact-spring + gravitational energy [J].
 template <class Simulation>
 double mechanical_energy(const Simulation& sim) {
-  const observables o = observe(sim);
-  const auto [normal, tangential] = sim.contact_elastic_energy();
   double potential = 0;
   for (std::uint32_t b = 0; b < sim.size(); ++b) potential += sim.mass(b) * g * sim.position(b).z();
-  return o.kinetic_translational + o.kinetic_rotational + normal + tangential + potential;
+  return test::total_energy(sim) + potential;
 }
 
 }  // namespace
@@ -135,7 +126,8 @@ template <class Rolling>
 void watch_bed_at_rest(double rolling_friction, double watch) {
   material_id glass{};
   simulation<test::bundle<contact::hertz_mindlin, Rolling, integrate::velocity_verlet, true>> sim(
-      glass_with(0.5, 0.5, rolling_friction, glass));
+      test::glass_with({.restitution = 0.5, .friction = 0.5, .rolling_friction = rolling_friction},
+                       glass));
   std::mt19937 random(7);
   std::uniform_real_distribution<double> u(-1, 1);
   const double spacing = 0.0105;
@@ -158,16 +150,15 @@ void watch_bed_at_rest(double rolling_friction, double watch) {
 
   // The scale: the potential energy of the bed's spheres each lifted by its radius.
   const double scale = static_cast<double>(sim.size()) * sim.mass(0) * g * radius;
-  const auto mechanical = [&] { return mechanical_energy(sim); };
   std::vector<vec3> start(sim.size());
   for (std::uint32_t b = 0; b < sim.size(); ++b) start[b] = sim.position(b);
-  const double energy_before = mechanical();
+  const double energy_before = mechanical_energy(sim);
   double rolling_before = sim.ledger().rolling_work, rolling_rise = 0, energy_rise = 0;
   for (double t = 0; t < watch; t += 0.01) {
     sim.run(0.01);
     rolling_rise = std::max(rolling_rise, sim.ledger().rolling_work - rolling_before);
     rolling_before = sim.ledger().rolling_work;
-    energy_rise = std::max(energy_rise, mechanical() - energy_before);
+    energy_rise = std::max(energy_rise, mechanical_energy(sim) - energy_before);
   }
   double moved = 0;
   for (std::uint32_t b = 0; b < sim.size(); ++b)

@@ -20,9 +20,7 @@ struct splitting {
   /// Rotates the axis about L by |L| h / I_t (exact for the torque-free symmetric top).
   static vec3 drift(const vec3& axis, const vec3& momentum, const axial_inverse_inertia& inv,
                     double h) noexcept {
-    vec3 out = axis;
-    drift_lanes<1>(&out, &momentum, &inv, h);
-    return out;
+    return one_lane(axis, momentum, inv, h);
   }
 
   /// The same for `Lanes` axes at once, in place (independent square roots overlap).
@@ -60,9 +58,7 @@ struct splitting {
   /// cosine, and one square root: the product of unnormalised factors is normalised once.
   static quaternion drift(const quaternion& q, const vec3& momentum, const vec3& inverse_principal,
                           double h) noexcept {
-    quaternion out = q;
-    drift_lanes<1>(&out, &momentum, &inverse_principal, h);
-    return out;
+    return one_lane(q, momentum, inverse_principal, h);
   }
 
   /// The same for `Lanes` bodies at once, in place. Each body's five sub-rotations form a chain
@@ -108,6 +104,15 @@ struct splitting {
     turn.template operator()<1>(h / 2);
     turn.template operator()<0>(h / 2);
     for (int l = 0; l < Lanes; ++l) q[l] = quaternion(w[l], v[l][0], v[l][1], v[l][2]).normalized();
+  }
+
+ private:
+  /// One body through the lane form of its update.
+  template <class Orientation, class Inverse>
+  static Orientation one_lane(Orientation state, const vec3& momentum, const Inverse& inv,
+                              double h) noexcept {
+    drift_lanes<1>(&state, &momentum, &inv, h);
+    return state;
   }
 };
 
