@@ -87,37 +87,19 @@ struct figures {
   double stable_fraction, deviation_short, deviation_long;
 };
 
-template <class Contact, class Integrator>
-constexpr figures expected();
-template <>
-constexpr figures expected<contact::hookean, integrate::velocity_verlet>() {
-  return {1.35, 0.016, 0.16};
-}
-template <>
-constexpr figures expected<contact::hookean, integrate::symplectic_euler>() {
-  return {1.32, 0.021, 0.17};
-}
-template <>
-constexpr figures expected<contact::hertz_mindlin, integrate::velocity_verlet>() {
-  return {1.24, 0.0085, 0.03};
-}
-template <>
-constexpr figures expected<contact::hertz_mindlin, integrate::symplectic_euler>() {
-  return {1.21, 0.026, 0.06};
-}
-
-template <class Contact, class Integrator>
+template <class Contact, class Integrator, figures Bounds>
 struct pair_of {
   using contact = Contact;
   using integrator = Integrator;
   using config = test::bundle<Contact, rolling::none, Integrator>;
-  static constexpr figures bounds = expected<Contact, Integrator>();
+  static constexpr figures bounds = Bounds;
 };
 
-using combinations = std::tuple<pair_of<contact::hookean, integrate::velocity_verlet>,
-                                pair_of<contact::hookean, integrate::symplectic_euler>,
-                                pair_of<contact::hertz_mindlin, integrate::velocity_verlet>,
-                                pair_of<contact::hertz_mindlin, integrate::symplectic_euler>>;
+using combinations = std::tuple<
+    pair_of<contact::hookean, integrate::velocity_verlet, figures{1.35, 0.016, 0.16}>,
+    pair_of<contact::hookean, integrate::symplectic_euler, figures{1.32, 0.021, 0.17}>,
+    pair_of<contact::hertz_mindlin, integrate::velocity_verlet, figures{1.24, 0.0085, 0.03}>,
+    pair_of<contact::hertz_mindlin, integrate::symplectic_euler, figures{1.21, 0.026, 0.06}>>;
 
 }  // namespace
 
