@@ -25,6 +25,8 @@ pebble_bed_unit(hertz_mindlin_none_ledger PEBBLE_BENCH_CONTACT=hertz_mindlin PEB
 pebble_add_benchmark(bench_accuracy SOURCES accuracy/main.cpp)
 # The scene run side by side with LAMMPS (bench/lammps/compare.sh).
 pebble_add_benchmark(bench_lammps_scene SOURCES lammps/scene.cpp)
+# One thread against two on the settled beds.
+pebble_add_benchmark(bench_threads SOURCES threads.cpp)
 # Spheres against clumps at the same bulk volume of material.
 pebble_add_benchmark(bench_cost_table SOURCES cost_table.cpp)
 get_property(bed_units DIRECTORY PROPERTY BUILDSYSTEM_TARGETS)

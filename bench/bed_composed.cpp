@@ -17,14 +17,15 @@ using namespace pebble;
 using config = test::bundle<contact::PEBBLE_BENCH_CONTACT, rolling::PEBBLE_BENCH_ROLLING,
                             integrate::PEBBLE_BENCH_INTEGRATOR, PEBBLE_BENCH_LEDGER>;
 
-/// The benchmark's name: law/rolling, then what differs from the default bundle.
+/// The benchmark's name: law/rolling, then what differs from the default bundle. Built by
+/// appending (GCC 12 warns falsely on operator+ here).
 std::string name(std::size_t n) {
-  std::string s =
-      "bed/" + std::string(config::contact::name) + "/" + std::string(config::rolling::name);
+  std::string s = "bed/";
+  s.append(config::contact::name).append("/").append(config::rolling::name);
   if (!std::is_same_v<config::integrator, integrate::velocity_verlet>)
-    s += "/" + std::string(config::integrator::name);
-  if (config::energy_ledger) s += "/ledger";
-  return s + "/" + std::to_string(n);
+    s.append("/").append(config::integrator::name);
+  if (config::energy_ledger) s.append("/ledger");
+  return s.append("/").append(std::to_string(n));
 }
 
 void composed(benchmark::State& state, std::size_t n) {

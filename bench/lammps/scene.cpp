@@ -2,7 +2,7 @@
 // writes the initial state as a LAMMPS data file for bench/lammps/in.*.lmp, then runs the same
 // scene with pebble and prints its timing and settled state.
 //
-//   bench_lammps_scene <sphere|tri> <seed> <output directory> [steps]
+//   bench_lammps_scene <sphere|tri> <seed> <output directory> [steps] [threads]
 //
 // 4000 bodies on a 20 x 20 x 10 simple cubic lattice of spacing 17 mm, each moved by a random
 // offset of up to 1 mm (and, for tri-sphere clumps, turned at random), falling onto the floor
@@ -88,8 +88,8 @@ using config = test::bundle<contact::hertz_mindlin, rolling::constant_torque,
                             integrate::velocity_verlet, false, Shape>;
 
 template <class Shape, class Add>
-void run(const std::vector<body_start>& bodies, Add&& add, long steps, const char* label,
-         std::size_t elements_per_body) {
+void run(const std::vector<body_start>& bodies, Add&& add, long steps, unsigned threads,
+         const char* label, std::size_t elements_per_body) {
   materials mats;
   const auto glass = mats.add({.density = density, .young_modulus = 2.16e8, .poisson_ratio = 0.3});
   mats.pair(glass, glass, {.restitution = 0.5, .friction = 0.5, .rolling_friction = 0.1});
@@ -103,9 +103,10 @@ void run(const std::vector<body_start>& bodies, Add&& add, long steps, const cha
   sim.gravity({0, 0, -9.81});
   sim.time_step(0.2 * sim.rayleigh_time_step());
   sim.skin(1e-3);
+  sim.threads(threads);
   sim.update_loads();
-  std::printf("# %s: %zu bodies, dt = %.4e s, %ld steps\n# step kinetic_energy_J\n", label,
-              sim.size(), sim.time_step(), steps);
+  std::printf("# %s: %zu bodies, dt = %.4e s, %ld steps, %u threads\n# step kinetic_energy_J\n",
+              label, sim.size(), sim.time_step(), steps, threads);
   double seconds = 0;
   for (long done = 0; done < steps;) {
     const long chunk = std::min<long>(2000, steps - done);
@@ -121,9 +122,9 @@ void run(const std::vector<body_start>& bodies, Add&& add, long steps, const cha
   mean_height /= static_cast<double>(sim.size());
   const double body_steps = static_cast<double>(sim.size()) * static_cast<double>(steps);
   std::printf(
-      "pebble %s: %.3f s for %ld steps, %.4g body-steps/s, %.4g element-steps/s, "
+      "pebble %s: %u threads, %.3f s for %ld steps, %.4g body-steps/s, %.4g element-steps/s, "
       "mean body height %.5f m\n",
-      label, seconds, steps, body_steps / seconds,
+      label, threads, seconds, steps, body_steps / seconds,
       body_steps * static_cast<double>(elements_per_body) / seconds, mean_height);
 }
 
@@ -131,13 +132,15 @@ void run(const std::vector<body_start>& bodies, Add&& add, long steps, const cha
 
 int main(int argc, char** argv) {
   if (argc < 4) {
-    std::fprintf(stderr, "usage: %s <sphere|tri> <seed> <output directory> [steps]\n", argv[0]);
+    std::fprintf(stderr, "usage: %s <sphere|tri> <seed> <output directory> [steps] [threads]\n",
+                 argv[0]);
     return 2;
   }
   const std::string shape_name = argv[1];
   const unsigned seed = static_cast<unsigned>(std::stoul(argv[2]));
   const std::filesystem::path out = argv[3];
   const long steps = argc > 4 ? std::stol(argv[4]) : 20000;
+  const unsigned threads = argc > 5 ? static_cast<unsigned>(std::stoul(argv[5])) : 1;
   std::filesystem::create_directories(out);
   const std::vector<body_start> bodies = lattice(seed);
   const bool clumps = shape_name == "tri";
@@ -155,13 +158,13 @@ int main(int argc, char** argv) {
         [&](auto& sim, material_id m, const body_start& b) {
           sim.add(tri, m, b.position, b.orientation * tri.frame());
         },
-        steps, "tri-sphere clumps", 3);
+        steps, threads, "tri-sphere clumps", 3);
   } else {
     run<shape::sphere>(
         bodies,
         [&](auto& sim, material_id m, const body_start& b) {
           sim.add(shape::sphere{radius}, m, b.position);
         },
-        steps, "spheres", 1);
+        steps, threads, "spheres", 1);
   }
 }

@@ -5,18 +5,21 @@
 // contacts, each through the bundle's contact law and rolling model.
 #include <pebble/config.hpp>
 #include <pebble/core/error.hpp>
+#include <pebble/core/index_range.hpp>
 #include <pebble/core/inline.hpp>
 #include <pebble/core/materials.hpp>
 #include <pebble/core/pair_coefficients.hpp>
 #include <pebble/core/time_step.hpp>
 #include <pebble/detail/config_check.hpp>
 #include <pebble/detail/contact_kernel.hpp>
+#include <pebble/detail/thread_team.hpp>
 #include <pebble/detail/wall_store.hpp>
 #include <pebble/neighbor/verlet_list.hpp>
 #include <pebble/observe/energy_ledger.hpp>
 #include <pebble/state/body_store.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <functional>
@@ -170,6 +173,24 @@ class simulation {
                              detail::bound::closed);
     overlap_limit_ = fraction;
   }
+
+  /// Largest thread count threads() accepts.
+  static constexpr unsigned max_threads = 256;
+
+  /// Runs the steps on n threads (default 1: no thread is started). Every pass of a step is
+  /// split: the bodies evenly, the neighbour-list rows by their candidate count, with the wall
+  /// contacts on the last thread; each thread sums its contact loads into its own arrays, which
+  /// are then added up per body. Results equal the single-threaded ones up to the order of
+  /// floating-point additions. Throws invalid_parameter for n outside [1, max_threads].
+  void threads(unsigned n) {
+    if (n < 1 || n > max_threads)
+      throw invalid_parameter(
+          detail::concat("threads: ", n, " is outside the allowed range [1, ", max_threads, "]"));
+    if (n == team_.size()) return;
+    team_.resize(n);
+    share_work();
+  }
+  unsigned threads() const noexcept { return team_.size(); }
 
   /// Where warnings go; the default writes them to std::cerr.
   void on_warning(std::function<void(const std::string&)> handler) { warn_ = std::move(handler); }
@@ -373,29 +394,39 @@ class simulation {
   struct stepper {
     simulation& s;
     void kick(double h) {
-      s.bodies_.kick(h, s.gravity_);
+      s.for_bodies([&](index_range r, unsigned) { s.bodies_.kick(h, s.gravity_, r); });
       s.ledger_.account_kick(s.bodies_, s.gravity_, h);
     }
     void drift(double h) {
+      const auto turn_and_move = [&] {
+        s.for_bodies([&](index_range r, unsigned) { s.bodies_.drift(h, r); });
+      };
       if constexpr (has_energy_ledger && has_orientation) {
         // Turning at fixed L changes the rotational energy only by the scheme's error.
         const double before = s.rotational_energy();
-        s.bodies_.drift(h);
+        turn_and_move();
         s.ledger_.add_rotation_drift(s.rotational_energy() - before);
       } else {
-        s.bodies_.drift(h);
+        turn_and_move();
       }
       s.move_walls(h);
       s.displacement_known_ = false;
     }
-    void predict(double h) requires keeps_previous_loads { s.bodies_.kick(h, s.gravity_); }
+    void predict(double h) requires keeps_previous_loads {
+      s.for_bodies([&](index_range r, unsigned) { s.bodies_.kick(h, s.gravity_, r); });
+    }
     void advance(double before, double drift_time, double after) {
       if constexpr (has_energy_ledger) {  // the ledger needs the positions of the first kick
         kick(before);
         drift(drift_time);
         if constexpr (keeps_previous_loads) predict(after);
       } else {
-        s.moved_ = s.bodies_.advance(before, drift_time, after, s.gravity_, s.reference_positions_);
+        s.for_bodies([&](index_range r, unsigned t) {
+          s.shares_[t].report = s.bodies_.advance(before, drift_time, after, s.gravity_,
+                                                    s.reference_positions_, r);
+        });
+        s.moved_ = {};
+        for (const work_share& share : s.shares_) s.moved_.merge(share.report);
         s.move_walls(drift_time);
         s.displacement_known_ = true;
       }
@@ -405,7 +436,7 @@ class simulation {
       s.evaluate_loads();
     }
     void correct(double h) requires keeps_previous_loads {
-      s.bodies_.kick_correction(h);
+      s.for_bodies([&](index_range r, unsigned) { s.bodies_.kick_correction(h, r); });
       s.ledger_.account_kick(s.bodies_, s.gravity_, h);
     }
   };
@@ -553,17 +584,124 @@ class simulation {
       for (double ri : r) sum += ri;
       skin_ = r.empty() ? 1.0 : 0.2 * sum / static_cast<double>(r.size());
     }
-    pair_list_.build(x, r, skin_, [&](std::uint32_t i, std::uint32_t j) {
-      return bodies_.body_of(i) != bodies_.body_of(j);
-    });
-    walls_.for_each_set([&](auto& set) {
-      for (std::size_t w = 0; w < set.walls.size(); ++w)
-        set.candidates[w].build(set.walls[w], x, r, skin_);
-    });
-    reference_positions_ = x;
+    pair_list_.build(
+        x, r, skin_,
+        [&](std::uint32_t i, std::uint32_t j) { return bodies_.body_of(i) != bodies_.body_of(j); },
+        threads(), [&](auto& task) { in_parallel(task); });
+    // The walls' lists (one pass over the elements each) go round the threads; each thread
+    // copies its part of the reference positions.
+    reference_positions_.resize(x.size());
+    auto walls_and_references = [&](unsigned t) {
+      unsigned wall = 0;
+      walls_.for_each_set([&](auto& set) {
+        for (std::size_t w = 0; w < set.walls.size(); ++w)
+          if (wall++ % threads() == t) set.candidates[w].build(set.walls[w], x, r, skin_);
+      });
+      const index_range part = share_of(static_cast<std::uint32_t>(x.size()), threads(), t);
+      std::copy(x.begin() + part.first, x.begin() + part.last,
+                reference_positions_.begin() + part.first);
+    };
+    in_parallel(walls_and_references);
     wall_travel_ = 0;
     lists_stale_ = false;
     ++list_builds_;
+    share_work();
+  }
+
+  struct overlap_violation {
+    bool found = false;
+    std::uint32_t i = 0, j = 0;
+    double overlap = 0, limit = 0;
+  };
+
+  /// A load on a body of a later thread, added to it after the contact pass.
+  struct spilled_load {
+    std::uint32_t body;
+    vec3 force, torque;
+  };
+
+  /// What thread t owns: a range of bodies, the neighbour-list rows of their elements and the
+  /// wall contacts of those elements. A row's partners j > i may belong to bodies of later
+  /// threads; the loads on those are spilled. Bodies are split where the work (see share_work)
+  /// is shared out evenly; bodies stored in spatial order (the usual way scenes are filled)
+  /// keep the spills few.
+  struct alignas(64) work_share {  // a cache line of its own: each thread writes its share
+    index_range bodies, elements;
+    double contact_seconds = 0;  ///< time in the contact pass since the last split
+    std::vector<spilled_load> spills;  ///< capacity: the share's candidates on later bodies
+    overlap_violation pair_violation, wall_violation;
+    typename bodies_type::advance_report report;
+  };
+
+  /// Runs task(t) for every thread t.
+  template <class Task>
+  void in_parallel(Task& task) {
+    team_.run(task);
+  }
+
+  /// Calls f(bodies, t) with thread t's share of the bodies, on every thread.
+  template <class F>
+  void for_bodies(F&& f) {
+    auto task = [&](unsigned t) { f(shares_[t].bodies, t); };
+    in_parallel(task);
+  }
+
+  /// Load evaluations between two splits of the work when the lists are not rebuilt.
+  static constexpr std::uint32_t evaluations_per_split = 64;
+
+  /// Splits the bodies between the threads. The contact pass is most of a step, and its cost
+  /// per body varies across a bed (a touching contact costs several times a mere candidate), so
+  /// the split follows the measured time: each thread's contact time since the last split,
+  /// spread evenly over its bodies, gives a cost per body, and the new boundaries share that
+  /// cost out evenly. The first split, and one after bodies were added, is even in bodies.
+  /// Runs after every list build, every evaluations_per_split evaluations and on a change of
+  /// thread count.
+  void share_work() {
+    const auto bodies = static_cast<std::uint32_t>(bodies_.size());
+    const auto rows = static_cast<std::uint32_t>(pair_list_.rows());
+    double measured = 0;
+    bool timed = shares_.size() == threads() && shares_.back().bodies.last == bodies;
+    for (const work_share& share : shares_) {
+      measured += share.contact_seconds;
+      timed = timed && share.contact_seconds > 0;
+    }
+    std::vector<std::uint32_t>& cuts = cuts_;
+    cuts.assign(threads() + 1, bodies);
+    for (unsigned k = 0; k < threads(); ++k) {
+      if (!timed) {
+        cuts[k] = share_of(bodies, threads(), k).first;
+        continue;
+      }
+      double before = 0;  // time of the shares wholly below the k-th cut
+      const double target = measured * k / threads();
+      for (const work_share& share : shares_) {
+        if (before + share.contact_seconds >= target) {
+          const double fraction = (target - before) / share.contact_seconds;
+          cuts[k] = share.bodies.first + static_cast<std::uint32_t>(std::lround(
+                                             fraction * (share.bodies.last - share.bodies.first)));
+          break;
+        }
+        before += share.contact_seconds;
+      }
+    }
+    shares_.resize(threads());
+    auto split = [&](unsigned t) {
+      work_share& share = shares_[t];
+      share.bodies = {cuts[t], std::max(cuts[t], cuts[t + 1])};
+      share.elements = {bodies_.first_element(share.bodies.first),
+                        bodies_.first_element(share.bodies.last)};
+      share.contact_seconds = 0;
+      std::size_t spills = 0;
+      for (std::uint32_t e = share.elements.first; e < std::min(share.elements.last, rows); ++e)
+        for (std::uint32_t slot = pair_list_.row_begin(e); slot < pair_list_.row_end(e); ++slot)
+          spills += bodies_.body_of(pair_list_.neighbor(slot)) >= share.bodies.last;
+      share.spills.clear();
+      share.spills.reserve(spills);  // so that the contact pass never allocates
+    };
+    in_parallel(split);
+    walls_.for_each_set(
+        [&](auto& set) { set.thread_force.assign(threads() * set.walls.size(), vec3::Zero()); });
+    evaluations_since_split_ = 0;
   }
 
   void move_walls(double h) noexcept {
@@ -613,41 +751,97 @@ class simulation {
     throw simulation_error("non-finite state without a non-finite particle");  // unreachable
   }
 
-  struct overlap_violation {
-    bool found = false;
-    std::uint32_t i = 0, j = 0;
-    double overlap = 0, limit = 0;
-  };
-
   void note_overlap(overlap_violation& v, std::uint32_t i, std::uint32_t j, double overlap,
                     double smaller_radius) const noexcept {
     if (v.found || overlap <= overlap_limit_ * smaller_radius) return;
     v = {true, i, j, overlap, overlap_limit_ * smaller_radius};
   }
 
-  void evaluate_loads() {
-    bodies_.reset_loads();
-    ledger_.clear_records();
-    overlap_violation violation;
-    evaluate_pairs(violation);
-    walls_.for_each_set([&](auto& set) { evaluate_walls(set, violation); });
-    loads_stale_ = false;
-    if (violation.found) {
-      const std::string other = violation.j == contact_view::wall
-                                    ? std::string("a wall")
-                                    : detail::concat("particle #", violation.j);
-      throw simulation_error(detail::concat(
-          "runaway overlap at step ", steps_ + 1, " (t = ", time_, " s): particle #", violation.i,
-          " overlaps ", other, " by ", violation.overlap, " m, above the limit ", violation.limit,
-          " m (overlap_limit times the smaller radius); the time step is too large or the "
-          "contact too soft for the load"));
+  /// Where a thread's contact loops add their loads: the bodies' arrays for its own bodies,
+  /// its spills for later ones.
+  struct load_target {
+    vec3* force;
+    vec3* torque;
+    std::uint32_t own_end;  ///< loads on bodies from here on are spilled
+    std::vector<spilled_load>* spills;
+
+    void add(std::uint32_t b, const vec3& f, const vec3& t) const noexcept {
+      if (b < own_end) [[likely]] {
+        force[b] += f;
+        torque[b] += t;
+      } else {
+        spills->push_back({b, f, t});  // within the reserved capacity
+      }
     }
+  };
+
+  void evaluate_loads() {
+    if (threads() > 1 && ++evaluations_since_split_ > evaluations_per_split) share_work();
+    bodies_.keep_previous_loads();
+    ledger_.clear_records(threads());
+    auto contacts = [&](unsigned t) { evaluate_contacts(t); };
+    in_parallel(contacts);
+    if (threads() > 1) for_bodies([&](index_range r, unsigned) { gather_spills(r); });
+    walls_.for_each_set([&](auto& set) {
+      const std::size_t walls = set.walls.size();
+      for (std::size_t w = 0; w < walls; ++w) {
+        set.force[w] = set.thread_force[w];
+        for (unsigned t = 1; t < threads(); ++t) set.force[w] += set.thread_force[t * walls + w];
+      }
+    });
+    loads_stale_ = false;
+    // One thread visits all pairs before the walls; reporting the first pair violation in
+    // thread order before any wall one names the contact a single thread would.
+    for (const work_share& share : shares_)
+      if (share.pair_violation.found) report_overlap(share.pair_violation);
+    for (const work_share& share : shares_)
+      if (share.wall_violation.found) report_overlap(share.wall_violation);
   }
 
-  PEBBLE_HOT void evaluate_pairs(overlap_violation& violation) {
+  /// Thread t's contacts: the rows and wall candidates of its elements.
+  void evaluate_contacts(unsigned t) {
+    work_share& share = shares_[t];
+    const auto start = std::chrono::steady_clock::now();
+    state::zero_loads(bodies_.force.data(), bodies_.torque.data(), share.bodies);
+    share.spills.clear();
+    share.pair_violation = share.wall_violation = {};
+    const load_target out{bodies_.force.data(), bodies_.torque.data(), share.bodies.last,
+                          &share.spills};
+    const index_range rows{share.elements.first, std::min(share.elements.last,
+                                                          static_cast<std::uint32_t>(pair_list_.rows()))};
+    evaluate_pairs(rows, out, share.pair_violation, t);
+    walls_.for_each_set([&](auto& set) { evaluate_walls(set, out, share, t); });
+    if (threads() > 1)
+      share.contact_seconds +=
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+
+  /// Adds the loads spilled onto the bodies of r.
+  PEBBLE_HOT void gather_spills(index_range r) noexcept {
+    for (const work_share& share : shares_)
+      for (const spilled_load& s : share.spills)
+        if (s.body >= r.first && s.body < r.last) {
+          bodies_.force[s.body] += s.force;
+          bodies_.torque[s.body] += s.torque;
+        }
+  }
+
+  [[noreturn]] void report_overlap(const overlap_violation& violation) const {
+    const std::string other = violation.j == contact_view::wall
+                                  ? std::string("a wall")
+                                  : detail::concat("particle #", violation.j);
+    throw simulation_error(detail::concat(
+        "runaway overlap at step ", steps_ + 1, " (t = ", time_, " s): particle #", violation.i,
+        " overlaps ", other, " by ", violation.overlap, " m, above the limit ", violation.limit,
+        " m (overlap_limit times the smaller radius); the time step is too large or the "
+        "contact too soft for the load"));
+  }
+
+  PEBBLE_HOT void evaluate_pairs(index_range rows, load_target out, overlap_violation& violation,
+                                 [[maybe_unused]] unsigned lane) {
     const auto& x = bodies_.element_positions();
     const auto& r = bodies_.element_radii();
-    for (std::uint32_t ei = 0; ei < pair_list_.rows(); ++ei) {
+    for (std::uint32_t ei = rows.first; ei < rows.last; ++ei) {
       const std::uint32_t begin = pair_list_.row_begin(ei), end = pair_list_.row_end(ei);
       if (begin == end) continue;
       const std::uint32_t bi = bodies_.body_of(ei);
@@ -689,19 +883,19 @@ class simulation {
             detail::resolve_contact(contact_, rolling_, frame, p, history, dt_);
         force_i += loads.force_on_i;
         torque_i += arm_i.cross(loads.force_on_i);
-        bodies_.force[bj] -= loads.force_on_i;
-        bodies_.torque[bj] -= arm_j.cross(loads.force_on_i);
+        vec3 torque_j = -arm_j.cross(loads.force_on_i);
         if constexpr (rolling_model::active) {
           torque_i += loads.rolling.on_i;
-          bodies_.torque[bj] += loads.rolling.on_j;
+          torque_j += loads.rolling.on_j;
         }
+        out.add(bj, -loads.force_on_i, torque_j);
         if constexpr (has_energy_ledger)
-          ledger_.record({bi, bj, centre_i + arm_i, n, vec3::Zero(), loads.law.normal,
+          ledger_.record(lane, {bi, bj, centre_i + arm_i, n, vec3::Zero(), loads.law.normal,
                           loads.law.normal_elastic, loads.law.tangential, loads.rolling.on_i,
                           loads.rolling.on_j});
       }
-      bodies_.force[bi] += force_i;
-      bodies_.torque[bi] += torque_i;
+      out.force[bi] += force_i;
+      out.torque[bi] += torque_i;
     }
   }
 
@@ -728,7 +922,8 @@ class simulation {
   }
 
   template <class Set>
-  PEBBLE_HOT void evaluate_walls(Set& set, overlap_violation& violation) {
+  PEBBLE_HOT void evaluate_walls(Set& set, const load_target& out, work_share& share,
+                                 unsigned lane) {
     const auto& x = bodies_.element_positions();
     const auto& r = bodies_.element_radii();
     for (std::size_t w = 0; w < set.walls.size(); ++w) {
@@ -736,7 +931,8 @@ class simulation {
       auto& candidates = set.candidates[w];
       const vec3 wall_spin = wall.angular_velocity();
       vec3 wall_force = vec3::Zero();
-      for (std::size_t k = 0; k < candidates.size(); ++k) {
+      const index_range own = candidates.within(share.elements);
+      for (std::uint32_t k = own.first; k < own.last; ++k) {
         const std::uint32_t e = candidates.element(k);
         history_type& history = candidates.history(k);
         const double overlap = r[e] - wall.signed_distance(x[e]);
@@ -745,7 +941,7 @@ class simulation {
           continue;
         }
         const std::uint32_t b = bodies_.body_of(e);
-        note_overlap(violation, b, contact_view::wall, overlap, r[e]);
+        note_overlap(share.wall_violation, b, contact_view::wall, overlap, r[e]);
         const vec3 n = -wall.normal_at(x[e]);
         const vec3 arm = element_arm(x[e], bodies_.position[b], r[e], overlap, n);
         const vec3 point = bodies_.position[b] + arm;
@@ -762,16 +958,16 @@ class simulation {
         const pair_coefficients& p = pairs_(bodies_.material[b], set.material[w]);
         const detail::contact_loads loads =
             detail::resolve_contact(contact_, rolling_, frame, p, history, dt_);
-        bodies_.force[b] += loads.force_on_i;
-        bodies_.torque[b] += arm.cross(loads.force_on_i);
-        if constexpr (rolling_model::active) bodies_.torque[b] += loads.rolling.on_i;
+        out.force[b] += loads.force_on_i;
+        out.torque[b] += arm.cross(loads.force_on_i);
+        if constexpr (rolling_model::active) out.torque[b] += loads.rolling.on_i;
         wall_force -= loads.force_on_i;
         if constexpr (has_energy_ledger)
-          ledger_.record({b, detail::contact_record::wall, point, n, wall_velocity,
+          ledger_.record(lane, {b, detail::contact_record::wall, point, n, wall_velocity,
                           loads.law.normal, loads.law.normal_elastic, loads.law.tangential,
                           loads.rolling.on_i, loads.rolling.on_j});
       }
-      set.force[w] = wall_force;
+      set.thread_force[lane * set.walls.size() + w] = wall_force;
     }
   }
 
@@ -822,6 +1018,11 @@ class simulation {
   [[no_unique_address]] detail::ledger_recorder<has_energy_ledger> ledger_;
   std::vector<vec3> reference_positions_;  // element positions at the last list build
   typename bodies_type::advance_report moved_;
+  // Threads: the team (none for one thread) and what each thread owns.
+  detail::team_handle team_;
+  std::vector<work_share> shares_{1};
+  std::vector<std::uint32_t> cuts_;  // share_work's boundaries, kept to reuse the buffer
+  std::uint32_t evaluations_since_split_ = 0;
   bool displacement_known_ = false;
   std::vector<bool> particle_materials_, wall_materials_;
   std::function<void(const std::string&)> warn_;

@@ -26,6 +26,7 @@ struct wall_set {
   std::vector<Kind> walls;
   std::vector<std::uint32_t> material;
   std::vector<vec3> force;  ///< total force the elements exert on each wall
+  std::vector<vec3> thread_force;  ///< each thread's part of it: thread t, wall w at t * walls + w
   std::vector<neighbor::wall_list<History>> candidates;
 };
 

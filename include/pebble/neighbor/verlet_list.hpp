@@ -2,11 +2,13 @@
 // Verlet list of element pairs with a skin, built from linked cells, in compressed rows: row i
 // holds the candidates j > i whose surfaces are closer than the skin, in ascending order, and a
 // history slot per candidate. Sorted rows let a rebuild carry histories over by a merge.
+#include <pebble/core/index_range.hpp>
 #include <pebble/core/vec3.hpp>
 #include <pebble/neighbor/carry_history.hpp>
 #include <pebble/neighbor/cell_grid.hpp>
 
 #include <algorithm>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -21,7 +23,15 @@ class verlet_list {
   template <class Separate>
   void build(const std::vector<vec3>& positions, const std::vector<double>& radii, double skin,
              Separate&& separate) {
-    const std::size_t n = positions.size();
+    build(positions, radii, skin, separate, 1, [](auto& task) { task(0u); });
+  }
+
+  /// The same, with the rows found in `parts` consecutive pieces: run(task) must call task(p)
+  /// once for every p in [0, parts), in any order or concurrently.
+  template <class Separate, class Run>
+  void build(const std::vector<vec3>& positions, const std::vector<double>& radii, double skin,
+             Separate&& separate, unsigned parts, Run&& run) {
+    const auto n = static_cast<std::uint32_t>(positions.size());
     double largest = 0;
     for (double r : radii) largest = std::max(largest, r);
     grid_.build(positions, 2 * largest + skin);
@@ -30,31 +40,47 @@ class verlet_list {
     old_neighbor_.swap(neighbor_);
     old_history_.swap(history_);
     row_begin_.assign(n + 1, 0);
-    neighbor_.clear();
-    for (std::uint32_t i = 0; i < n; ++i) {
-      const vec3& xi = positions[i];
-      const double ri = radii[i];
-      grid_.for_each_near(xi, [&](std::uint32_t j) {
-        if (j <= i || !separate(i, j)) return;
-        const double reach = ri + radii[j] + skin;
-        if ((positions[j] - xi).squaredNorm() < reach * reach) neighbor_.push_back(j);
-      });
-      const auto row = neighbor_.begin() + row_begin_[i];
-      std::sort(row, neighbor_.end());
-      row_begin_[i + 1] = static_cast<std::uint32_t>(neighbor_.size());
-    }
-    history_.resize(neighbor_.size());
-    const std::size_t old_rows = old_begin_.empty() ? 0 : old_begin_.size() - 1;
-    for (std::uint32_t i = 0; i < n; ++i) {
-      const std::uint32_t nb = row_begin_[i], ne = row_begin_[i + 1];
-      std::uint32_t ob = 0, oe = 0;
-      if (i < old_rows) {
-        ob = old_begin_[i];
-        oe = old_begin_[i + 1];
+    found_.resize(parts);
+    // First each piece finds its rows (their lengths go to row_begin_[i + 1]), then the lengths
+    // become offsets, then each piece moves its rows into place and carries their histories.
+    auto find = [&](unsigned part) {
+      const index_range rows = share_of(n, parts, part);
+      std::vector<std::uint32_t>& found = found_[part];
+      found.clear();
+      for (std::uint32_t i = rows.first; i < rows.last; ++i) {
+        const std::size_t row_start = found.size();
+        const vec3& xi = positions[i];
+        const double ri = radii[i];
+        grid_.for_each_near(xi, [&](std::uint32_t j) {
+          if (j <= i || !separate(i, j)) return;
+          const double reach = ri + radii[j] + skin;
+          if ((positions[j] - xi).squaredNorm() < reach * reach) found.push_back(j);
+        });
+        std::sort(found.begin() + static_cast<std::ptrdiff_t>(row_start), found.end());
+        row_begin_[i + 1] = static_cast<std::uint32_t>(found.size() - row_start);
       }
-      carry_history(old_neighbor_.data() + ob, old_history_.data() + ob, oe - ob,
-                    neighbor_.data() + nb, history_.data() + nb, ne - nb);
-    }
+    };
+    run(find);
+    for (std::uint32_t i = 0; i < n; ++i) row_begin_[i + 1] += row_begin_[i];
+    neighbor_.resize(row_begin_[n]);
+    history_.resize(row_begin_[n]);
+    const std::uint32_t old_rows = old_begin_.empty() ? 0 : static_cast<std::uint32_t>(old_begin_.size() - 1);
+    auto place = [&](unsigned part) {
+      const index_range rows = share_of(n, parts, part);
+      std::copy(found_[part].begin(), found_[part].end(),
+                neighbor_.begin() + row_begin_[rows.first]);
+      for (std::uint32_t i = rows.first; i < rows.last; ++i) {
+        const std::uint32_t nb = row_begin_[i], ne = row_begin_[i + 1];
+        std::uint32_t ob = 0, oe = 0;
+        if (i < old_rows) {
+          ob = old_begin_[i];
+          oe = old_begin_[i + 1];
+        }
+        carry_history(old_neighbor_.data() + ob, old_history_.data() + ob, oe - ob,
+                      neighbor_.data() + nb, history_.data() + nb, ne - nb);
+      }
+    };
+    run(place);
   }
 
   std::size_t rows() const noexcept { return row_begin_.empty() ? 0 : row_begin_.size() - 1; }
@@ -76,6 +102,7 @@ class verlet_list {
   cell_grid grid_;
   std::vector<std::uint32_t> row_begin_, neighbor_, old_begin_, old_neighbor_;
   std::vector<History> history_, old_history_;
+  std::vector<std::vector<std::uint32_t>> found_;  // the rows each piece found, before placing
 };
 
 }  // namespace pebble::neighbor

@@ -1,9 +1,11 @@
 #pragma once
 // Candidate elements of one wall: those whose surface is within the skin of the wall at the last
 // build, ascending, each with a history slot carried across rebuilds.
+#include <pebble/core/index_range.hpp>
 #include <pebble/core/vec3.hpp>
 #include <pebble/neighbor/carry_history.hpp>
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -26,6 +28,14 @@ class wall_list {
   }
 
   std::size_t size() const noexcept { return elements_.size(); }
+  /// The candidates whose elements lie in `elements` (a range of element indices).
+  index_range within(index_range elements) const noexcept {
+    const auto position = [&](std::uint32_t e) {
+      return static_cast<std::uint32_t>(std::lower_bound(elements_.begin(), elements_.end(), e) -
+                                        elements_.begin());
+    };
+    return {position(elements.first), position(elements.last)};
+  }
   std::uint32_t element(std::size_t k) const noexcept { return elements_[k]; }
   History& history(std::size_t k) noexcept { return history_[k]; }
   const History& history(std::size_t k) const noexcept { return history_[k]; }

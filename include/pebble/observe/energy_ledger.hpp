@@ -51,8 +51,12 @@ class ledger_recorder {
  public:
   static constexpr bool enabled = true;
 
-  void clear_records() noexcept { records_.clear(); }
-  void record(const contact_record& r) { records_.push_back(r); }
+  /// Starts a load evaluation whose contacts `lanes` threads record, each in its own lane.
+  void clear_records(unsigned lanes) {
+    records_.resize(lanes);
+    for (auto& lane : records_) lane.clear();
+  }
+  void record(unsigned lane, const contact_record& r) { records_[lane].push_back(r); }
 
   /// Adds the work of the kick of duration h just applied to `bodies` with their current loads.
   template <class Bodies>
@@ -65,22 +69,8 @@ class ledger_recorder {
       mean_w_[i] = b.mean_angular_velocity(static_cast<std::uint32_t>(i), h);
       totals_.gravity_work += h * gravity.dot(mean_v_[i]) / b.inverse_mass[i];
     }
-    for (const contact_record& r : records_) {
-      const bool on_wall = r.body_j == contact_record::wall;
-      const vec3 u_i = material_velocity(b, r.body_i, r.point);
-      const vec3 u_j = on_wall ? r.wall_velocity : material_velocity(b, r.body_j, r.point);
-      const vec3 v = u_i - u_j;
-      const double vn = v.dot(r.normal);
-      const vec3 force_on_i = r.tangential - r.normal_force * r.normal;
-      totals_.normal_elastic_work -= h * r.normal_elastic * vn;
-      totals_.normal_damping += h * (r.normal_force - r.normal_elastic) * vn;
-      totals_.tangential_work += h * r.tangential.dot(v - vn * r.normal);
-      totals_.rolling_work += h * r.rolling_i.dot(mean_w_[r.body_i]);
-      if (on_wall)
-        totals_.wall_work += h * force_on_i.dot(u_j);
-      else
-        totals_.rolling_work += h * r.rolling_j.dot(mean_w_[r.body_j]);
-    }
+    for (const auto& lane : records_)
+      for (const contact_record& r : lane) account_contact(b, r, h);
   }
 
   void add_rotation_drift(double energy) noexcept { totals_.rotation_drift += energy; }
@@ -89,11 +79,29 @@ class ledger_recorder {
 
  private:
   template <class Bodies>
+  void account_contact(const Bodies& b, const contact_record& r, double h) {
+    const bool on_wall = r.body_j == contact_record::wall;
+    const vec3 u_i = material_velocity(b, r.body_i, r.point);
+    const vec3 u_j = on_wall ? r.wall_velocity : material_velocity(b, r.body_j, r.point);
+    const vec3 v = u_i - u_j;
+    const double vn = v.dot(r.normal);
+    const vec3 force_on_i = r.tangential - r.normal_force * r.normal;
+    totals_.normal_elastic_work -= h * r.normal_elastic * vn;
+    totals_.normal_damping += h * (r.normal_force - r.normal_elastic) * vn;
+    totals_.tangential_work += h * r.tangential.dot(v - vn * r.normal);
+    totals_.rolling_work += h * r.rolling_i.dot(mean_w_[r.body_i]);
+    if (on_wall)
+      totals_.wall_work += h * force_on_i.dot(u_j);
+    else
+      totals_.rolling_work += h * r.rolling_j.dot(mean_w_[r.body_j]);
+  }
+
+  template <class Bodies>
   vec3 material_velocity(const Bodies& b, std::uint32_t body, const vec3& point) const {
     return mean_v_[body] + mean_w_[body].cross(point - b.position[body]);
   }
 
-  std::vector<contact_record> records_;
+  std::vector<std::vector<contact_record>> records_;  // one lane per thread
   std::vector<vec3> mean_v_, mean_w_;
   energy_ledger totals_;
 };
@@ -102,7 +110,7 @@ template <>
 class ledger_recorder<false> {
  public:
   static constexpr bool enabled = false;
-  void clear_records() noexcept {}
+  void clear_records(unsigned) noexcept {}
   template <class Bodies>
   void account_kick(const Bodies&, const vec3&, double) noexcept {}
   void add_rotation_drift(double) noexcept {}

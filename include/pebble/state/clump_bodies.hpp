@@ -141,10 +141,13 @@ struct clump_bodies {
   std::vector<class_record> classes;
 
   std::size_t size() const noexcept { return position.size(); }
+  index_range all() const noexcept { return {0, static_cast<std::uint32_t>(size())}; }
   std::size_t element_count() const noexcept { return element_position.size(); }
   const std::vector<vec3>& element_positions() const noexcept { return element_position; }
   const std::vector<double>& element_radii() const noexcept { return element_radius; }
   std::uint32_t body_of(std::uint32_t e) const noexcept { return element_body[e]; }
+  /// First element of body b; b = size() gives element_count().
+  std::uint32_t first_element(std::uint32_t b) const noexcept { return element_begin[b]; }
   double mass(std::uint32_t b) const noexcept { return 1 / inverse_mass[b]; }
   double rolling_inverse_inertia(std::uint32_t b) const noexcept {
     return classes[body_class[b]].rolling_inverse_inertia;
@@ -224,26 +227,26 @@ struct clump_bodies {
         orientation[b], vec3(angular_momentum[b] - 0.5 * h * torque[b]), inverse_inertia(b));
   }
 
-  PEBBLE_HOT void kick(double h, const vec3& gravity) noexcept {
-    for (std::size_t i = 0; i < size(); ++i) {
+  PEBBLE_HOT void kick(double h, const vec3& gravity, index_range r) noexcept {
+    for (std::uint32_t i = r.first; i < r.last; ++i) {
       velocity[i] += h * (gravity + inverse_mass[i] * force[i]);
       angular_momentum[i] += h * torque[i];
-      angular_velocity[i] = angular_velocity_of(static_cast<std::uint32_t>(i));
+      angular_velocity[i] = angular_velocity_of(i);
     }
   }
 
   /// Completes the kick with the new loads. w is not derived here: the next move that precedes
   /// a load evaluation derives it, and readers ask angular_velocity_of.
-  PEBBLE_HOT void kick_correction(double h) noexcept requires KeepPreviousLoads {
-    for (std::size_t i = 0; i < size(); ++i) {
+  PEBBLE_HOT void kick_correction(double h, index_range r) noexcept requires KeepPreviousLoads {
+    for (std::uint32_t i = r.first; i < r.last; ++i) {
       velocity[i] += h * inverse_mass[i] * (force[i] - previous.force[i]);
       angular_momentum[i] += h * (torque[i] - previous.torque[i]);
     }
   }
 
-  PEBBLE_HOT void drift(double h) noexcept {
-    turn_all(h);
-    for (std::uint32_t b = 0; b < size(); ++b) {
+  PEBBLE_HOT void drift(double h, index_range r) noexcept {
+    turn(h, r);
+    for (std::uint32_t b = r.first; b < r.last; ++b) {
       position[b] += h * velocity[b];
       angular_velocity[b] = angular_velocity_of(b);
       place_elements(b);
@@ -256,13 +259,14 @@ struct clump_bodies {
   /// measuring their displacement from the neighbour list's reference positions.
   PEBBLE_HOT advance_report advance(double before, double drift_time, double after,
                                     const vec3& gravity,
-                                    const std::vector<vec3>& reference) noexcept {
+                                    const std::vector<vec3>& reference,
+                                    index_range r) noexcept {
     // First the turning at the half-step angular momentum, several bodies at a time where the
     // scheme can interleave them, then everything else.
-    for (std::uint32_t b = 0; b < size(); ++b) angular_momentum[b] += before * torque[b];
-    turn_all(drift_time);
+    for (std::uint32_t b = r.first; b < r.last; ++b) angular_momentum[b] += before * torque[b];
+    turn(drift_time, r);
     double largest = 0, checksum = 0;
-    for (std::uint32_t b = 0; b < size(); ++b) {
+    for (std::uint32_t b = r.first; b < r.last; ++b) {
       const vec3 a = gravity + inverse_mass[b] * force[b];
       const vec3 v = velocity[b] + before * a;
       position[b] += drift_time * v;
@@ -278,26 +282,26 @@ struct clump_bodies {
     return {largest, std::isfinite(checksum) && std::isfinite(largest)};
   }
 
-  /// Turns every body for h at its current angular momentum, eight at a time where the scheme
-  /// offers it (its chains of dependent operations then overlap; measured: the splitting's cost
-  /// per body falls from 62 to 33 ns).
-  void turn_all(double h) noexcept {
-    std::uint32_t b = 0;
+  /// Turns the bodies of r for h at their current angular momentum, eight at a time where the
+  /// scheme offers it (its chains of dependent operations then overlap; measured: the
+  /// splitting's cost per body falls from 62 to 33 ns).
+  void turn(double h, index_range r) noexcept {
+    std::uint32_t b = r.first;
     constexpr int lanes = 8;
     if constexpr (requires(orientation_type * q, const vec3* l, const inverse_inertia_type* i) {
                     Rotation::template drift_lanes<lanes>(q, l, i, h);
                   }) {
-      for (; b + lanes <= size(); b += lanes) {
+      for (; b + lanes <= r.last; b += lanes) {
         inverse_inertia_type inv[lanes];
         for (int l = 0; l < lanes; ++l) inv[l] = inverse_inertia(b + static_cast<std::uint32_t>(l));
         Rotation::template drift_lanes<lanes>(&orientation[b], &angular_momentum[b], inv, h);
       }
     }
-    for (; b < size(); ++b)
+    for (; b < r.last; ++b)
       orientation[b] = Rotation::drift(orientation[b], angular_momentum[b], inverse_inertia(b), h);
   }
 
-  void reset_loads() noexcept { state::reset_loads(force, torque, previous); }
+  void keep_previous_loads() noexcept { state::keep_previous_loads(force, torque, previous); }
 };
 
 }  // namespace pebble::state

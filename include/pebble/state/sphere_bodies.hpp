@@ -1,6 +1,7 @@
 #pragma once
 // Structure-of-arrays state of sphere bodies. A sphere is its own single element, so the element
 // accessors the contact loops use are the body arrays themselves, with no indirection.
+#include <pebble/core/index_range.hpp>
 #include <pebble/core/inline.hpp>
 #include <pebble/core/vec3.hpp>
 
@@ -31,15 +32,19 @@ void add_loads(std::vector<vec3>& force, std::vector<vec3>& torque,
   }
 }
 
-/// Starts a load evaluation: keeps the last loads if asked, then zeroes them.
+/// Starts a load evaluation: keeps the last loads if asked (the arrays are swapped, so the
+/// current ones then hold stale values until zeroed or overwritten).
 template <bool Keep>
-PEBBLE_HOT void reset_loads(std::vector<vec3>& force, std::vector<vec3>& torque,
-                            previous_loads<Keep>& previous) noexcept {
+void keep_previous_loads(std::vector<vec3>& force, std::vector<vec3>& torque,
+                         previous_loads<Keep>& previous) noexcept {
   if constexpr (Keep) {
     force.swap(previous.force);
     torque.swap(previous.torque);
   }
-  for (std::size_t i = 0; i < force.size(); ++i) {
+}
+
+PEBBLE_HOT inline void zero_loads(vec3* force, vec3* torque, index_range r) noexcept {
+  for (std::uint32_t i = r.first; i < r.last; ++i) {
     force[i].setZero();
     torque[i].setZero();
   }
@@ -56,6 +61,7 @@ struct sphere_bodies {
   static constexpr bool has_orientation = false;
 
   std::size_t size() const noexcept { return position.size(); }
+  index_range all() const noexcept { return {0, static_cast<std::uint32_t>(size())}; }
 
   void push_back(const vec3& x, const vec3& v, const vec3& w, double r, double mass, double inertia,
                  std::uint32_t mat) {
@@ -74,6 +80,8 @@ struct sphere_bodies {
   const std::vector<vec3>& element_positions() const noexcept { return position; }
   const std::vector<double>& element_radii() const noexcept { return radius; }
   static constexpr std::uint32_t body_of(std::uint32_t element) noexcept { return element; }
+  /// First element of body b; b = size() gives element_count().
+  static constexpr std::uint32_t first_element(std::uint32_t b) noexcept { return b; }
   /// 1/I about any axis through the centre, used to bound rolling torques.
   double rolling_inverse_inertia(std::uint32_t body) const noexcept {
     return inverse_inertia[body];
@@ -98,8 +106,8 @@ struct sphere_bodies {
   }
 
   /// v += h (a_gravity + F/m), w += h T/I.
-  PEBBLE_HOT void kick(double h, const vec3& gravity) noexcept {
-    for (std::size_t i = 0; i < size(); ++i) {
+  PEBBLE_HOT void kick(double h, const vec3& gravity, index_range r) noexcept {
+    for (std::uint32_t i = r.first; i < r.last; ++i) {
       velocity[i] += h * (gravity + inverse_mass[i] * force[i]);
       angular_velocity[i] += h * inverse_inertia[i] * torque[i];
     }
@@ -107,15 +115,15 @@ struct sphere_bodies {
 
   /// v += h (F - F_previous)/m, w += h (T - T_previous)/I: turns a kick taken with the previous
   /// loads into one taken with the current loads.
-  PEBBLE_HOT void kick_correction(double h) noexcept requires KeepPreviousLoads {
-    for (std::size_t i = 0; i < size(); ++i) {
+  PEBBLE_HOT void kick_correction(double h, index_range r) noexcept requires KeepPreviousLoads {
+    for (std::uint32_t i = r.first; i < r.last; ++i) {
       velocity[i] += h * inverse_mass[i] * (force[i] - previous.force[i]);
       angular_velocity[i] += h * inverse_inertia[i] * (torque[i] - previous.torque[i]);
     }
   }
 
-  void drift(double h) noexcept {
-    for (std::size_t i = 0; i < size(); ++i) position[i] += h * velocity[i];
+  void drift(double h, index_range r) noexcept {
+    for (std::uint32_t i = r.first; i < r.last; ++i) position[i] += h * velocity[i];
   }
 
   /// What advance() learnt on its pass: the largest squared displacement from `reference` and
@@ -123,16 +131,23 @@ struct sphere_bodies {
   struct advance_report {
     double largest_displacement2 = 0;
     bool finite = true;
+
+    /// The report of two passes over disjoint ranges.
+    void merge(const advance_report& other) noexcept {
+      largest_displacement2 = std::max(largest_displacement2, other.largest_displacement2);
+      finite = finite && other.finite;
+    }
   };
 
   /// kick(before), drift(drift), kick(after) in one pass over the arrays, measuring the
   /// displacement from the neighbour list's reference positions on the way.
   PEBBLE_HOT advance_report advance(double before, double drift_time, double after,
                                     const vec3& gravity,
-                                    const std::vector<vec3>& reference) noexcept {
+                                    const std::vector<vec3>& reference,
+                                    index_range r) noexcept {
     double largest = 0, checksum = 0;
     const double spin_time = before + after;  // a sphere's orientation is not tracked
-    for (std::size_t i = 0; i < size(); ++i) {
+    for (std::uint32_t i = r.first; i < r.last; ++i) {
       const vec3 a = gravity + inverse_mass[i] * force[i];
       const vec3 v = velocity[i] + before * a;
       position[i] += drift_time * v;
@@ -144,7 +159,7 @@ struct sphere_bodies {
     return {largest, std::isfinite(checksum) && std::isfinite(largest)};
   }
 
-  void reset_loads() noexcept { state::reset_loads(force, torque, previous); }
+  void keep_previous_loads() noexcept { state::keep_previous_loads(force, torque, previous); }
 };
 
 }  // namespace pebble::state
