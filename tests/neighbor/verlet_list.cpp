@@ -117,6 +117,42 @@ TEST_CASE("histories of pairs present before and after a rebuild are carried ove
   CHECK(fresh > 100);
 }
 
+TEST_CASE("a list built in pieces, in any order, equals one built whole") {
+  std::vector<vec3> x;
+  std::vector<double> r;
+  random_packing(1500, 5, 6, x, r);
+  const double skin = 0.0008;
+  const auto any = [](std::uint32_t, std::uint32_t) { return true; };
+  const auto backwards = [](unsigned parts) {
+    return [parts](auto& task) {
+      for (unsigned p = parts; p-- > 0;) task(p);
+    };
+  };
+  neighbor::verlet_list<counted_history> whole, pieces;
+  whole.build(x, r, skin, any);
+  pieces.build(x, r, skin, any, 3, backwards(3));
+  for (auto* list : {&whole, &pieces})
+    for (std::uint32_t i = 0; i < list->rows(); ++i)
+      for (std::uint32_t s = list->row_begin(i); s < list->row_end(i); ++s)
+        list->history(s).value = static_cast<int>(i * 7919 + list->neighbor(s));
+  std::mt19937 rng(10);
+  std::normal_distribution<double> jitter(0, 0.0003);
+  for (vec3& p : x) p += vec3(jitter(rng), jitter(rng), jitter(rng));
+  whole.build(x, r, skin, any);
+  pieces.build(x, r, skin, any, 5, backwards(5));  // a different number of pieces this time
+  REQUIRE(whole.rows() == pieces.rows());
+  REQUIRE(whole.size() == pieces.size());
+  REQUIRE(whole.size() > 1000);
+  bool same = true;
+  for (std::uint32_t i = 0; i < whole.rows(); ++i) {
+    same = same && whole.row_begin(i) == pieces.row_begin(i);
+    for (std::uint32_t s = whole.row_begin(i); s < whole.row_end(i); ++s)
+      same = same && whole.neighbor(s) == pieces.neighbor(s) &&
+             whole.history(s).value == pieces.history(s).value;
+  }
+  CHECK(same);
+}
+
 namespace {
 
 /// 60 polydisperse spheres poured into a corner: they collide, slide and rest on each other.
