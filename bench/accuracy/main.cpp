@@ -11,23 +11,28 @@
 //              orientation error against the Jacobi elliptic solution, per rotation scheme
 //   bulk       packing fraction of a poured bed per rolling model against the same scene at
 //              0.02 T_R, over several random seeds
+//   heap       flank angle of a heap left by a collapsing column, per rolling model, against
+//              the same scene at 0.02 T_R, over several random seeds
 //   shape      a cylinder and a spheroid of aspect ratio 2 inscribed with 1, 2, 3, 5, 10, 20
 //              elements: volume and surface deviation against the solid, next to the cost of
 //              a settled bed of 500 such clumps
 #include <pebble/pebble.hpp>
 #include <pebble/shape/generate/profile.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <random>
 #include <string>
 #include <support/impact.hpp>
 #include <support/reference.hpp>
 #include <support/shaped_bed.hpp>
 #include <support/top_run.hpp>
+#include <vector>
 #include <vector>
 
 namespace {
@@ -224,6 +229,86 @@ void bulk_curve(std::ofstream& csv, int seeds) {
     }
 }
 
+// --- bulk: angle of a small heap ----------------------------------------------------------
+
+struct heap_result {
+  double angle_degrees, seconds;
+};
+
+/// Angle of a heap's flank from the centres of its spheres: the surface height in rings of
+/// width 2r around the heap's axis (highest centre plus r), fitted by a straight line over the
+/// rings whose surface stands at least two diameters high (the one-layer skirt of spheres that
+/// ran out is left out).
+template <class Sim>
+double flank_angle(const Sim& sim, const vec3& axis_point, double r) {
+  std::vector<double> top(40, 0.0);
+  for (std::uint32_t i = 0; i < sim.size(); ++i) {
+    const vec3& x = sim.position(i);
+    const double ring = std::hypot(x.x() - axis_point.x(), x.y() - axis_point.y()) / (2 * r);
+    if (ring < static_cast<double>(top.size()))
+      top[static_cast<std::size_t>(ring)] = std::max(top[static_cast<std::size_t>(ring)], x.z() + r);
+  }
+  double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
+  for (std::size_t k = 0; k < top.size(); ++k)
+    if (top[k] >= 4 * r) {
+      const double rho = (static_cast<double>(k) + 0.5) * 2 * r;
+      n += 1;
+      sx += rho;
+      sy += top[k];
+      sxx += rho * rho;
+      sxy += rho * top[k];
+    }
+  if (n < 3) return 0;  // no flank: the spheres spread into a layer
+  const double slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);
+  return std::atan(-slope) * 180 / std::numbers::pi;
+}
+
+/// 512 glass spheres of 10 mm on a jittered 8 x 8 x 8 lattice in an 88 mm square column on a
+/// rough floor (friction 0.8, rolling friction 0.3); the four side walls move away at 0.5 m/s,
+/// the column collapses into a heap; its flank angle after 0.8 s at dt = f T_R.
+template <class Rolling>
+heap_result heap(double f, unsigned seed) {
+  const double r = 0.005, column = 0.088;
+  materials mats;
+  const auto glass = mats.add({.density = 2500, .shear_modulus = 8.31e7, .poisson_ratio = 0.3});
+  const auto floor = mats.add({.density = 2500, .shear_modulus = 8.31e7, .poisson_ratio = 0.3});
+  mats.pair(glass, glass, {.restitution = 0.5, .friction = 0.5, .rolling_friction = 0.1});
+  mats.pair(glass, floor, {.restitution = 0.5, .friction = 0.8, .rolling_friction = 0.3});
+  simulation<test::bundle<contact::hertz_mindlin, Rolling>> sim(mats);
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int n = 0; n < 512; ++n) {
+    const int i = n % 8, j = n / 8 % 8, k = n / 64;
+    sim.add(shape::sphere{r}, glass,
+            vec3(0.0055 + i * 0.011 + 5e-4 * u(random), 0.0055 + j * 0.011 + 5e-4 * u(random),
+                 r + 0.001 + k * 0.011));
+  }
+  sim.add_wall(wall::plane{{0, 0, 0}, {0, 0, 1}}, floor);
+  for (int axis = 0; axis < 2; ++axis) {
+    const vec3 e = vec3::Unit(axis);
+    sim.add_wall(wall::plane{vec3::Zero(), e, -0.5 * e}, glass);
+    sim.add_wall(wall::plane{column * e, -e, 0.5 * e}, glass);
+  }
+  sim.gravity({0, 0, -9.81});
+  sim.time_step(f * sim.rayleigh_time_step());
+  sim.on_warning([](const std::string&) {});
+  const auto start = clock_type::now();
+  sim.run(0.8);
+  const double s = std::chrono::duration<double>(clock_type::now() - start).count();
+  return {flank_angle(sim, vec3(column / 2, column / 2, 0), r), s};
+}
+
+template <class Rolling>
+void heap_curve(std::ofstream& csv, int seeds) {
+  for (double f : {0.02, 0.05, 0.1, 0.2, 0.3, 0.5})
+    for (int seed = 1; seed <= seeds; ++seed) {
+      const heap_result h = heap<Rolling>(f, static_cast<unsigned>(seed));
+      csv << Rolling::name << ',' << f << ',' << seed << ',' << h.seconds << ','
+          << h.angle_degrees << '\n';
+      csv.flush();
+    }
+}
+
 // --- shape fidelity and cost ---------------------------------------------------------------
 
 /// ns per body-step of a settled bed of 500 bodies of shape s, timed over 2000 steps.
@@ -266,8 +351,11 @@ void shape_table(std::ofstream& csv) {
 int main(int argc, char** argv) {
   const std::filesystem::path out = argc > 1 ? argv[1] : "out/accuracy";
   const int seeds = argc > 2 ? std::stoi(argv[2]) : 3;
+  // An optional third argument runs one case only (its name as in the list above).
+  const std::string only = argc > 3 ? argv[3] : "";
+  const auto wanted = [&](const char* name) { return only.empty() || only == name; };
   std::filesystem::create_directories(out);
-  {
+  if (wanted("impact")) {
     std::ofstream csv(out / "impact.csv");
     csv << "simulator,dt_over_rayleigh,seconds,error,restitution_error,contact_time_error,"
            "peak_force_error\n";
@@ -276,7 +364,7 @@ int main(int argc, char** argv) {
           impact_curve<Contact, Integrator>(csv);
         });
   }
-  {
+  if (wanted("oblique")) {
     std::ofstream csv(out / "oblique.csv");
     csv << "simulator,dt_over_rayleigh,seconds,error,spin_error,tangential_restitution_error\n";
     for_each_law_and_integrator(
@@ -284,19 +372,19 @@ int main(int argc, char** argv) {
           oblique_curve<Contact, Integrator>(csv);
         });
   }
-  {
+  if (wanted("rotation")) {
     std::ofstream csv(out / "rotation.csv");
     csv << "simulator,steps_per_period,seconds,error,energy_drift,momentum_drift\n";
     rotation_curve<integrate::rotation::splitting>(csv);
     rotation_curve<integrate::rotation::direction_cosines>(csv);
     rotation_curve<integrate::rotation::explicit_quaternion>(csv);
   }
-  {
+  if (wanted("shape")) {
     std::ofstream csv(out / "shape.csv");
     csv << "solid,elements,volume_error,surface_deviation_over_diameter,ns_per_body_step\n";
     shape_table(csv);
   }
-  {
+  if (wanted("bulk")) {
     std::ofstream csv(out / "bulk.csv");
     csv << "simulator,dt_over_rayleigh,seed,seconds,packing\n";
     bulk_curve<rolling::none>(csv, seeds);
@@ -304,5 +392,13 @@ int main(int argc, char** argv) {
     bulk_curve<rolling::rvd>(csv, seeds);
     bulk_curve<rolling::viscous>(csv, seeds);
   }
-  std::printf("wrote %s/{impact,oblique,rotation,shape,bulk}.csv\n", out.c_str());
+  if (wanted("heap")) {
+    std::ofstream csv(out / "heap.csv");
+    csv << "simulator,dt_over_rayleigh,seed,seconds,angle_degrees\n";
+    heap_curve<rolling::none>(csv, seeds);
+    heap_curve<rolling::constant_torque>(csv, seeds);
+    heap_curve<rolling::rvd>(csv, seeds);
+    heap_curve<rolling::viscous>(csv, seeds);
+  }
+  std::printf("wrote the CSV files in %s\n", out.c_str());
 }

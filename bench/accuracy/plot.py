@@ -46,11 +46,13 @@ def error_against_time(data, step_key, title, ylabel, out, columns=("error",)):
     plt.close(fig)
 
 
-def bulk(data, out):
+def seeded(data, out, column, quantity, scene, title):
+    """A quantity measured over several seeds per step: its mean and spread against the step,
+    and its deviation from the smallest step's mean against the wall time."""
     groups = defaultdict(lambda: defaultdict(list))
     times = defaultdict(lambda: defaultdict(list))
     for r in data:
-        groups[r["simulator"]][float(r["dt_over_rayleigh"])].append(float(r["packing"]))
+        groups[r["simulator"]][float(r["dt_over_rayleigh"])].append(float(r[column]))
         times[r["simulator"]][float(r["dt_over_rayleigh"])].append(float(r["seconds"]))
     fig, (left, right) = plt.subplots(1, 2, figsize=(12.8, 4.8))
     for name, by_step in groups.items():
@@ -66,14 +68,14 @@ def bulk(data, out):
             right.annotate(f"{s:g}", (ti, d), fontsize=6, alpha=0.6)
     left.set_xscale("log")
     left.set_xlabel("dt / T_R")
-    left.set_ylabel("packing fraction (mean and spread over seeds)")
+    left.set_ylabel(f"{quantity} (mean and spread over seeds)")
     right.set_xscale("log")
-    right.set_xlabel("wall time per pour [s]")
+    right.set_xlabel(f"wall time per {scene} [s]")
     right.set_ylabel("|mean - mean at 0.02 T_R| (bars: seed spread)")
     for ax in (left, right):
         ax.grid(True, which="both", alpha=0.3)
         ax.legend(fontsize=7)
-    fig.suptitle("Poured bed: packing fraction against the step, per rolling model")
+    fig.suptitle(title)
     fig.tight_layout()
     fig.savefig(out, dpi=110)
     plt.close(fig)
@@ -111,20 +113,28 @@ def shape(data, out):
 def main():
     source, target = Path(sys.argv[1]), Path(sys.argv[2])
     target.mkdir(parents=True, exist_ok=True)
-    error_against_time(rows(source / "impact.csv"), "dt_over_rayleigh",
-                       "Binary impact (labels: dt / T_R)", "largest relative error",
-                       target / "impact.png",
-                       ("restitution_error", "contact_time_error", "peak_force_error"))
-    error_against_time(rows(source / "oblique.csv"), "dt_over_rayleigh",
-                       "Oblique impact in gross sliding (labels: dt / T_R)",
-                       "largest relative error", target / "oblique.png",
-                       ("spin_error", "tangential_restitution_error"))
-    error_against_time(rows(source / "rotation.csv"), "steps_per_period",
-                       "Torque-free top, 10 periods (labels: steps per period)",
-                       "orientation error [rad]", target / "rotation.png",
-                       ("error", "energy_drift"))
-    bulk(rows(source / "bulk.csv"), target / "bulk.png")
-    shape(rows(source / "shape.csv"), target / "shape.png")
+    plots = {
+        "impact": lambda data, out: error_against_time(
+            data, "dt_over_rayleigh", "Binary impact (labels: dt / T_R)",
+            "largest relative error", out,
+            ("restitution_error", "contact_time_error", "peak_force_error")),
+        "oblique": lambda data, out: error_against_time(
+            data, "dt_over_rayleigh", "Oblique impact in gross sliding (labels: dt / T_R)",
+            "largest relative error", out, ("spin_error", "tangential_restitution_error")),
+        "rotation": lambda data, out: error_against_time(
+            data, "steps_per_period", "Torque-free top, 10 periods (labels: steps per period)",
+            "orientation error [rad]", out, ("error", "energy_drift")),
+        "bulk": lambda data, out: seeded(
+            data, out, "packing", "packing fraction", "pour",
+            "Poured bed: packing fraction against the step, per rolling model"),
+        "heap": lambda data, out: seeded(
+            data, out, "angle_degrees", "flank angle [degrees]", "collapse",
+            "Heap from a collapsing column: flank angle against the step, per rolling model"),
+        "shape": shape,
+    }
+    for case, draw in plots.items():  # the cases the sweep wrote (it may have run one only)
+        if (source / f"{case}.csv").exists():
+            draw(rows(source / f"{case}.csv"), target / f"{case}.png")
 
 
 if __name__ == "__main__":

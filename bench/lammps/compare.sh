@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # pebble and LAMMPS side by side on the scene of bench/lammps/scene.cpp (docs/benchmarks.md):
-# particle-steps per second of both, one and two MPI ranks for LAMMPS, and the settled state
-# (mean body height, kinetic energy) of LAMMPS against the scatter of pebble over seeds.
+# particle-steps per second of both, one and two threads for pebble and one and two MPI ranks for
+# LAMMPS, and the settled state (mean body height, kinetic energy) of LAMMPS against the scatter
+# of pebble over seeds.
 #   bash bench/lammps/compare.sh [steps] [seeds] [shapes]
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -21,7 +22,10 @@ mpi=(mpirun --allow-run-as-root --oversubscribe)
 for shape in $shapes; do
   elements=1; [ "$shape" = tri ] && elements=3
   for seed in $(seq 1 "$seeds"); do
-    ./build/bench/bench_lammps_scene "$shape" "$seed" "$work" "$steps" >"$work/pebble_${shape}_${seed}.txt"
+    for threads in 1 2; do
+      ./build/bench/bench_lammps_scene "$shape" "$seed" "$work" "$steps" "$threads" \
+        >"$work/pebble_${shape}_${seed}_${threads}.txt"
+    done
   done
   for ranks in 1 2; do
     (cd "$work" && "${mpi[@]}" -np "$ranks" lmp -in "../../bench/lammps/in.${shape}.lmp" \
@@ -29,18 +33,22 @@ for shape in $shapes; do
   done
   awk -v shape="$shape" -v elements="$elements" -v seeds="$seeds" '
     FNR == 1 { file++ }
-    /^pebble/ { n++; rate[n] = $(NF-8); h[n] = $(NF-1); sum_h += h[n]; sum_r += rate[n] }
+    /^pebble/ {
+      for (i = 1; i <= NF; i++) if ($i == "threads,") threads = $(i - 1)
+      rate[threads] += $(NF-8); runs[threads]++
+      if (threads == 1) { n++; h[n] = $(NF-1); sum_h += h[n] }
+    }
     /^Loop time of/ { ranks = $6; lrate[ranks] = $12 * $9 / $4 / elements }
     /^lammps mean body height/ { lh = $5 }
     END {
       mean_h = sum_h / n; var = 0
       for (i = 1; i <= n; i++) var += (h[i] - mean_h)^2
       sd = n > 1 ? sqrt(var / (n - 1)) : 0
-      pr = sum_r / n
-      printf "%s: pebble %.3g body-steps/s (1 thread, mean of %d seeds); LAMMPS %.3g (1 rank), %.3g (2 ranks)\n", shape, pr, n, lrate[1], lrate[2]
-      printf "%s: pebble / LAMMPS per core %.2f; LAMMPS 2 ranks / 1 rank %.2f\n", shape, pr / lrate[1], lrate[2] / lrate[1]
+      p1 = rate[1] / runs[1]; p2 = rate[2] / runs[2]
+      printf "%s: pebble %.3g body-steps/s (1 thread), %.3g (2 threads), mean of %d seeds; LAMMPS %.3g (1 rank), %.3g (2 ranks)\n", shape, p1, p2, n, lrate[1], lrate[2]
+      printf "%s: pebble / LAMMPS per core %.2f, on two cores %.2f; 2 / 1 threads: pebble %.2f, LAMMPS %.2f\n", shape, p1 / lrate[1], p2 / lrate[2], p2 / p1, lrate[2] / lrate[1]
       tolerance = 3 * sd > 0.002 ? 3 * sd : 0.002
       verdict = (lh - mean_h)^2 <= tolerance^2 ? "agree" : "DISAGREE"
       printf "%s: mean body height pebble %.5f +- %.5f m (seeds), LAMMPS %.5f m: %s within %.4f m\n", shape, mean_h, sd, lh, verdict, tolerance
-    }' "$work"/pebble_${shape}_*.txt "$work/lammps_${shape}_1.log" "$work/lammps_${shape}_2.log"
+    }' "$work"/pebble_${shape}_*_[12].txt "$work/lammps_${shape}_1.log" "$work/lammps_${shape}_2.log"
 done
