@@ -10,6 +10,7 @@
 #include <random>
 #include <stdexcept>
 #include <support/errors.hpp>
+#include <support/ledger_run.hpp>
 #include <support/scenes.hpp>
 
 namespace {
@@ -147,21 +148,12 @@ TEST_CASE("threads keep the energy ledger balanced") {
   const test::glass_and_wall m;
   auto sim = packed_box<config<shape::clump, integrate::velocity_verlet, true>>(m);
   sim.threads(2);
-  sim.step();
-  const double k0 = sim.ledger_initial_kinetic_energy();
-  double largest = k0, worst = 0;
-  for (int k = 0; k < 500; ++k) {
-    sim.step();
-    const energy_ledger& l = sim.ledger();
-    for (double w : {l.gravity_work, l.normal_elastic_work, l.normal_damping, l.tangential_work,
-                     l.rolling_work})
-      largest = std::max(largest, std::abs(w));
-    const observables o = observe(sim);
-    worst = std::max(
-        worst, std::abs(o.kinetic_translational + o.kinetic_rotational - k0 - l.total_work()));
-  }
+  const test::ledger_run r = test::run_with_ledger(sim, 500);
+  REQUIRE(r.contact_steps > 400);  // the box is packed: contacts nearly every step
   CHECK(sim.ledger().normal_damping > 0);
-  CHECK(worst <= 1e-12 * largest);  // the same bound as on one thread (tests/laws/ledger.hpp)
+  // The same bounds as on one thread (tests/laws/ledger.hpp).
+  CHECK(r.worst_imbalance <= 1e-12 * r.largest_work);
+  CHECK(r.least_damping >= -1e-12 * r.largest_work);
 }
 
 TEST_CASE("a runaway overlap names the same contact on any thread count") {

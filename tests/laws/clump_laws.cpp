@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <support/policy_product.hpp>
+#include <support/ledger_run.hpp>
 #include <support/scenes.hpp>
 
 namespace {
@@ -51,32 +52,16 @@ TEST_CASE_TEMPLATE_DEFINE("clumps: the energy ledger balances and no mechanism c
                           ledger) {
   const test::glass_and_wall m;
   auto sim = colliding_clumps<Cfg>(m, true);
-  sim.step();
-  const double k0 = sim.ledger_initial_kinetic_energy();
-  double largest = k0, worst = 0, least_damping = 0, least_rolling = 0;
-  std::size_t contact_steps = 0;
-  for (int k = 0; k < 6000; ++k) {
-    sim.step();
-    const energy_ledger& l = sim.ledger();
-    for (double w : {l.gravity_work, l.normal_elastic_work, l.normal_damping, l.tangential_work,
-                     l.rolling_work})
-      largest = std::max(largest, std::abs(w));
-    const observables o = observe(sim);
-    worst = std::max(
-        worst, std::abs(o.kinetic_translational + o.kinetic_rotational - k0 - l.total_work()));
-    least_damping = std::min(least_damping, l.normal_damping);
-    least_rolling = std::min(least_rolling, -l.rolling_work);
-    contact_steps += o.particle_contacts + o.wall_contacts > 0;
-  }
+  const test::ledger_run r = test::run_with_ledger(sim, 6000);
   const energy_ledger& l = sim.ledger();
-  REQUIRE(contact_steps > 200);
-  CHECK(worst <= 1e-12 * largest);
+  REQUIRE(r.contact_steps > 200);
+  CHECK(r.worst_imbalance <= 1e-12 * r.largest_work);
   CHECK(l.normal_damping > 0);
-  CHECK(least_damping >= -1e-12 * largest);
+  CHECK(r.least_damping >= -1e-12 * r.largest_work);
   CHECK(-l.tangential_work - sim.contact_elastic_energy().second > 0);
-  CHECK(least_rolling >= -1e-12 * largest);
+  CHECK(r.least_rolling >= -1e-12 * r.largest_work);
   // The splitting's energy error over the run is tiny next to what the contacts move.
-  CHECK(std::abs(l.rotation_drift) < 1e-6 * largest);
+  CHECK(std::abs(l.rotation_drift) < 1e-6 * r.largest_work);
 }
 
 TEST_CASE_TEMPLATE_DEFINE("clumps: pair loads are equal and opposite and balance angular momentum",

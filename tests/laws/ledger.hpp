@@ -7,6 +7,7 @@
 #include <cmath>
 #include <random>
 #include <support/policy_product.hpp>
+#include <support/ledger_run.hpp>
 #include <support/scenes.hpp>
 
 namespace pebble::test {
@@ -31,45 +32,22 @@ simulation<Cfg> colliding_cluster(const glass_and_wall& m) {
   return sim;
 }
 
-template <class Sim>
-double kinetic_energy(const Sim& sim) {
-  const observables o = observe(sim);
-  return o.kinetic_translational + o.kinetic_rotational;
-}
-
 template <class Cfg>
 void check_ledger() {
   const glass_and_wall m;
   auto sim = colliding_cluster<Cfg>(m);
-  sim.step();
-  const double k0 = sim.ledger_initial_kinetic_energy();
-  double largest_work = k0;
-  double worst_imbalance = 0, least_damping = 0, least_rolling = 0;
-  int contact_steps = 0;
-  for (int k = 0; k < 8000; ++k) {
-    sim.step();
-    const energy_ledger& l = sim.ledger();
-    for (double w : {l.gravity_work, l.normal_elastic_work, l.normal_damping, l.tangential_work,
-                     l.rolling_work})
-      largest_work = std::max(largest_work, std::abs(w));
-    worst_imbalance =
-        std::max(worst_imbalance, std::abs(kinetic_energy(sim) - k0 - l.total_work()));
-    least_damping = std::min(least_damping, l.normal_damping);
-    least_rolling = std::min(least_rolling, -l.rolling_work);
-    const observables o = observe(sim);
-    contact_steps += o.particle_contacts + o.wall_contacts > 0;
-  }
+  const ledger_run r = run_with_ledger(sim, 8000);
   const energy_ledger& l = sim.ledger();
-  REQUIRE(contact_steps > 500);  // the scene does collide, with itself and the floor
+  REQUIRE(r.contact_steps > 500);  // the scene does collide, with itself and the floor
   // Round-off: each kick adds a few terms per contact; 1e-12 of the largest work is ~1e4 ulps.
-  CHECK(worst_imbalance <= 1e-12 * largest_work);
+  CHECK(r.worst_imbalance <= 1e-12 * r.largest_work);
   CHECK(l.normal_damping > 0);  // e = 0.5 dissipates
-  CHECK(least_damping >= -1e-12 * largest_work);
+  CHECK(r.least_damping >= -1e-12 * r.largest_work);
   const double friction_dissipation = -l.tangential_work - sim.contact_elastic_energy().second;
   CHECK(friction_dissipation > 0);
   if constexpr (Cfg::rolling::active) {
     CHECK(-l.rolling_work > 0);
-    CHECK(least_rolling >= -1e-12 * largest_work);
+    CHECK(r.least_rolling >= -1e-12 * r.largest_work);
   } else {
     CHECK(l.rolling_work == 0.0);
   }
