@@ -32,13 +32,20 @@ for shape in $shapes; do
        -var data "${shape}_1.data" -var steps "$steps" -log "lammps_${shape}_${ranks}.log" >/dev/null)
   done
   awk -v shape="$shape" -v elements="$elements" -v seeds="$seeds" '
-    FNR == 1 { file++ }
+    # Kinetic energy every 2000 steps: pebble prints "step energy" lines, LAMMPS thermo rows
+    # "step energy terms... height" (its one-rank log only).
+    FILENAME ~ /_1\.txt$/ && NF == 2 && $1 ~ /^[0-9]+$/ {
+      ke[FILENAME, $1] = $2; files[FILENAME] = 1
+      if (!($1 in listed)) { listed[$1] = 1; checkpoints++; step_at[checkpoints] = $1 }
+    }
+    /^ *Step / { thermo = FILENAME ~ /_1\.log$/; next }
+    thermo && $1 ~ /^[0-9]+$/ { e = 0; for (i = 2; i < NF; i++) e += $i; lke[$1] = e }
     /^pebble/ {
       for (i = 1; i <= NF; i++) if ($i == "threads,") threads = $(i - 1)
       rate[threads] += $(NF-8); runs[threads]++
       if (threads == 1) { n++; h[n] = $(NF-1); sum_h += h[n] }
     }
-    /^Loop time of/ { ranks = $6; lrate[ranks] = $12 * $9 / $4 / elements }
+    /^Loop time of/ { thermo = 0; ranks = $6; lrate[ranks] = $12 * $9 / $4 / elements }
     /^lammps mean body height/ { lh = $5 }
     END {
       mean_h = sum_h / n; var = 0
@@ -50,5 +57,27 @@ for shape in $shapes; do
       tolerance = 3 * sd > 0.002 ? 3 * sd : 0.002
       verdict = (lh - mean_h)^2 <= tolerance^2 ? "agree" : "DISAGREE"
       printf "%s: mean body height pebble %.5f +- %.5f m (seeds), LAMMPS %.5f m: %s within %.4f m\n", shape, mean_h, sd, lh, verdict, tolerance
+      # Decay: the first checkpoint at which the kinetic energy is below 1 % of its peak.
+      first = 1e30; last = -1
+      for (f in files) {
+        peak = 0
+        for (k = 1; k <= checkpoints; k++) if (ke[f, step_at[k]] > peak) peak = ke[f, step_at[k]]
+        for (k = 1; k <= checkpoints; k++) if (ke[f, step_at[k]] < 0.01 * peak) break
+        d = k <= checkpoints ? step_at[k] : 1e30
+        if (d < first) first = d
+        if (d > last) last = d
+      }
+      peak = 0
+      for (k = 1; k <= checkpoints; k++) if (lke[step_at[k]] > peak) peak = lke[step_at[k]]
+      for (k = 1; k <= checkpoints; k++) if (lke[step_at[k]] < 0.01 * peak) break
+      ld = k <= checkpoints ? step_at[k] : 1e30
+      spacing = checkpoints > 1 ? step_at[2] - step_at[1] : 0
+      for (k = 1; k <= checkpoints; k++) {
+        sum = 0; count = 0
+        for (f in files) { sum += ke[f, step_at[k]]; count++ }
+        printf "%s: kinetic energy at step %d: pebble %.3e J (mean of seeds), LAMMPS %.3e J\n", shape, step_at[k], sum / count, lke[step_at[k]]
+      }
+      verdict = ld >= first - spacing && ld <= last + spacing ? "agree" : "DISAGREE"
+      printf "%s: kinetic energy below 1 %% of its peak from step %d to %d (pebble seeds), %d (LAMMPS): %s within one checkpoint\n", shape, first, last, ld, verdict
     }' "$work"/pebble_${shape}_*_[12].txt "$work/lammps_${shape}_1.log" "$work/lammps_${shape}_2.log"
 done

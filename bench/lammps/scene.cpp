@@ -18,6 +18,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <random>
 #include <string>
 #include <support/bundle.hpp>
@@ -62,8 +63,11 @@ std::vector<vec3> tri_offsets() {
 
 /// LAMMPS data file: atom_style sphere (id type diameter density x y z) for spheres,
 /// atom_style hybrid sphere molecular (id type x y z diameter density molecule) for clumps.
+/// A LAMMPS rigid body weighs the sum of its atoms, which counts the overlaps of a clump's
+/// spheres more than once; the atoms of a clump get `atom_density`, chosen so that the body
+/// weighs what pebble's clump (the union of its spheres) weighs.
 void write_data(const std::filesystem::path& file, const std::vector<body_start>& bodies,
-                bool clumps) {
+                bool clumps, double atom_density) {
   std::ofstream out(file);
   out.precision(17);
   const std::vector<vec3> offsets = clumps ? tri_offsets() : std::vector<vec3>{vec3::Zero()};
@@ -76,9 +80,9 @@ void write_data(const std::filesystem::path& file, const std::vector<body_start>
       const vec3 x = bodies[b].position + bodies[b].orientation * o;
       if (clumps)
         out << id++ << " 1 " << x.x() << ' ' << x.y() << ' ' << x.z() << ' ' << 2 * radius << ' '
-            << density << ' ' << b + 1 << '\n';
+            << atom_density << ' ' << b + 1 << '\n';
       else
-        out << id++ << " 1 " << 2 * radius << ' ' << density << ' ' << x.x() << ' ' << x.y() << ' '
+        out << id++ << " 1 " << 2 * radius << ' ' << atom_density << ' ' << x.x() << ' ' << x.y() << ' '
             << x.z() << '\n';
     }
 }
@@ -148,11 +152,13 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "shape must be sphere or tri, not '%s'\n", shape_name.c_str());
     return 2;
   }
-  write_data(out / (shape_name + "_" + std::to_string(seed) + ".data"), bodies, clumps);
+  const auto data = out / (shape_name + "_" + std::to_string(seed) + ".data");
   if (clumps) {
     std::vector<shape::element> e;
     for (const vec3& o : tri_offsets()) e.push_back({o, radius});
     const shape::clump tri("tri-sphere", e);
+    const double sphere_volume = 4.0 / 3.0 * std::numbers::pi * std::pow(radius, 3);
+    write_data(data, bodies, true, tri.mass(density) / (3 * sphere_volume));
     run<shape::clump>(
         bodies,
         [&](auto& sim, material_id m, const body_start& b) {
@@ -160,6 +166,7 @@ int main(int argc, char** argv) {
         },
         steps, threads, "tri-sphere clumps", 3);
   } else {
+    write_data(data, bodies, false, density);
     run<shape::sphere>(
         bodies,
         [&](auto& sim, material_id m, const body_start& b) {
