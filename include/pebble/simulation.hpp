@@ -691,10 +691,11 @@ class simulation {
       share.elements = {bodies_.first_element(share.bodies.first),
                         bodies_.first_element(share.bodies.last)};
       share.contact_seconds = 0;
-      std::size_t spills = 0;
-      for (std::uint32_t e = share.elements.first; e < std::min(share.elements.last, rows); ++e)
-        for (std::uint32_t slot = pair_list_.row_begin(e); slot < pair_list_.row_end(e); ++slot)
-          spills += bodies_.body_of(pair_list_.neighbor(slot)) >= share.bodies.last;
+      std::size_t spills = 0;  // the last share (the only one of a single thread) never spills
+      if (share.bodies.last < bodies)
+        for (std::uint32_t e = share.elements.first; e < std::min(share.elements.last, rows); ++e)
+          for (std::uint32_t slot = pair_list_.row_begin(e); slot < pair_list_.row_end(e); ++slot)
+            spills += bodies_.body_of(pair_list_.neighbor(slot)) >= share.bodies.last;
       share.spills.clear();
       share.spills.reserve(spills);  // so that the contact pass never allocates
     };
@@ -765,12 +766,13 @@ class simulation {
     std::uint32_t own_end;  ///< loads on bodies from here on are spilled
     std::vector<spilled_load>* spills;
 
-    void add(std::uint32_t b, const vec3& f, const vec3& t) const noexcept {
+    /// Takes f and t from the loads of body b (j's side of a pair).
+    void subtract(std::uint32_t b, const vec3& f, const vec3& t) const noexcept {
       if (b < own_end) [[likely]] {
-        force[b] += f;
-        torque[b] += t;
+        force[b] -= f;
+        torque[b] -= t;
       } else {
-        spills->push_back({b, f, t});  // within the reserved capacity
+        spills->push_back({b, -f, -t});  // within the reserved capacity
       }
     }
   };
@@ -801,7 +803,8 @@ class simulation {
   /// Thread t's contacts: the rows and wall candidates of its elements.
   void evaluate_contacts(unsigned t) {
     work_share& share = shares_[t];
-    const auto start = std::chrono::steady_clock::now();
+    const bool timed = threads() > 1;  // the times only steer the split between threads
+    const auto start = timed ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point{};
     state::zero_loads(bodies_.force.data(), bodies_.torque.data(), share.bodies);
     share.spills.clear();
     share.pair_violation = share.wall_violation = {};
@@ -811,7 +814,7 @@ class simulation {
                                                           static_cast<std::uint32_t>(pair_list_.rows()))};
     evaluate_pairs(rows, out, share.pair_violation, t);
     walls_.for_each_set([&](auto& set) { evaluate_walls(set, out, share, t); });
-    if (threads() > 1)
+    if (timed)
       share.contact_seconds +=
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
@@ -883,12 +886,12 @@ class simulation {
             detail::resolve_contact(contact_, rolling_, frame, p, history, dt_);
         force_i += loads.force_on_i;
         torque_i += arm_i.cross(loads.force_on_i);
-        vec3 torque_j = -arm_j.cross(loads.force_on_i);
+        vec3 taken_from_j = arm_j.cross(loads.force_on_i);  // the torque j loses
         if constexpr (rolling_model::active) {
           torque_i += loads.rolling.on_i;
-          torque_j += loads.rolling.on_j;
+          taken_from_j -= loads.rolling.on_j;
         }
-        out.add(bj, -loads.force_on_i, torque_j);
+        out.subtract(bj, loads.force_on_i, taken_from_j);
         if constexpr (has_energy_ledger)
           ledger_.record(lane, {bi, bj, centre_i + arm_i, n, vec3::Zero(), loads.law.normal,
                           loads.law.normal_elastic, loads.law.tangential, loads.rolling.on_i,
