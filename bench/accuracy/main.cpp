@@ -180,16 +180,56 @@ void rotation_curve(std::ofstream& csv) {
   }
 }
 
-// --- bulk: packing fraction of a poured bed ------------------------------------------------
+// --- bulk cases: one scene per seed and step --------------------------------------------
 
-struct pour_result {
-  double packing, seconds;
+/// What a bulk scene measured, and the wall time of its run.
+struct seeded_result {
+  double value, seconds;
 };
+
+/// A floor of `floor` and four side walls of `side` around the square [0, width]^2, the side
+/// walls moving outwards at `side_speed` (zero: a box).
+template <class Sim>
+void add_square_box(Sim& sim, double width, material_id floor, material_id side,
+                    double side_speed) {
+  sim.add_wall(wall::plane{{0, 0, 0}, {0, 0, 1}}, floor);
+  for (int axis = 0; axis < 2; ++axis) {
+    const vec3 e = vec3::Unit(axis);
+    sim.add_wall(wall::plane{vec3::Zero(), e, -side_speed * e}, side);
+    sim.add_wall(wall::plane{width * e, -e, side_speed * e}, side);
+  }
+}
+
+/// Runs the scene under gravity for `duration` at dt = f T_R (warnings about large steps are
+/// the point of the sweep, so they are silenced); returns the wall time of the run.
+template <class Sim>
+double timed_run(Sim& sim, double f, double duration) {
+  sim.gravity({0, 0, -9.81});
+  sim.time_step(f * sim.rayleigh_time_step());
+  sim.on_warning([](const std::string&) {});
+  const auto start = clock_type::now();
+  sim.run(duration);
+  return std::chrono::duration<double>(clock_type::now() - start).count();
+}
+
+/// One CSV row per step and seed: simulator, dt / T_R, seed, seconds, value.
+template <class Rolling, class Scene>
+void seeded_curve(std::ofstream& csv, int seeds, Scene&& scene) {
+  for (double f : {0.02, 0.05, 0.1, 0.2, 0.3, 0.5})
+    for (int seed = 1; seed <= seeds; ++seed) {
+      const seeded_result got = scene(f, static_cast<unsigned>(seed));
+      csv << Rolling::name << ',' << f << ',' << seed << ',' << got.seconds << ',' << got.value
+          << '\n';
+      csv.flush();
+    }
+}
+
+// --- bulk: packing fraction of a poured bed ------------------------------------------------
 
 /// 400 glass spheres of 10 mm poured from a jittered lattice into a 60 mm square box, run for
 /// 0.6 s at dt = f T_R; the packing fraction of the core region.
 template <class Rolling>
-pour_result pour(double f, unsigned seed) {
+seeded_result pour(double f, unsigned seed) {
   const double r = 0.005, box = 0.06;
   materials mats;
   const auto glass = mats.add({.density = 2500, .shear_modulus = 8.31e7, .poisson_ratio = 0.3});
@@ -204,36 +244,12 @@ pour_result pour(double f, unsigned seed) {
                  r + 0.002 + k * 0.011),
             0.3 * vec3(u(random), u(random), u(random)));
   }
-  sim.add_wall(wall::plane{{0, 0, 0}, {0, 0, 1}}, glass);
-  for (int axis = 0; axis < 2; ++axis) {
-    sim.add_wall(wall::plane{vec3::Zero(), vec3::Unit(axis)}, glass);
-    sim.add_wall(wall::plane{box * vec3::Unit(axis), -vec3::Unit(axis)}, glass);
-  }
-  sim.gravity({0, 0, -9.81});
-  sim.time_step(f * sim.rayleigh_time_step());
-  sim.on_warning([](const std::string&) {});
-  const auto start = clock_type::now();
-  sim.run(0.6);
-  const double s = std::chrono::duration<double>(clock_type::now() - start).count();
-  return {core_packing_fraction(sim, box, 2 * r).fraction, s};
-}
-
-template <class Rolling>
-void bulk_curve(std::ofstream& csv, int seeds) {
-  for (double f : {0.02, 0.05, 0.1, 0.2, 0.3, 0.5})
-    for (int seed = 1; seed <= seeds; ++seed) {
-      const pour_result p = pour<Rolling>(f, static_cast<unsigned>(seed));
-      csv << Rolling::name << ',' << f << ',' << seed << ',' << p.seconds << ',' << p.packing
-          << '\n';
-      csv.flush();
-    }
+  add_square_box(sim, box, glass, glass, 0);
+  const double seconds = timed_run(sim, f, 0.6);
+  return {core_packing_fraction(sim, box, 2 * r).fraction, seconds};
 }
 
 // --- bulk: angle of a small heap ----------------------------------------------------------
-
-struct heap_result {
-  double angle_degrees, seconds;
-};
 
 /// Angle of a heap's flank from the centres of its spheres: the surface height in rings of
 /// width 2r around the heap's axis (highest centre plus r), fitted by a straight line over the
@@ -267,7 +283,7 @@ double flank_angle(const Sim& sim, const vec3& axis_point, double r) {
 /// rough floor (friction 0.8, rolling friction 0.3); the four side walls move away at 0.5 m/s,
 /// the column collapses into a heap; its flank angle after 0.8 s at dt = f T_R.
 template <class Rolling>
-heap_result heap(double f, unsigned seed) {
+seeded_result heap(double f, unsigned seed) {
   const double r = 0.005, column = 0.088;
   materials mats;
   const auto glass = mats.add({.density = 2500, .shear_modulus = 8.31e7, .poisson_ratio = 0.3});
@@ -283,30 +299,9 @@ heap_result heap(double f, unsigned seed) {
             vec3(0.0055 + i * 0.011 + 5e-4 * u(random), 0.0055 + j * 0.011 + 5e-4 * u(random),
                  r + 0.001 + k * 0.011));
   }
-  sim.add_wall(wall::plane{{0, 0, 0}, {0, 0, 1}}, floor);
-  for (int axis = 0; axis < 2; ++axis) {
-    const vec3 e = vec3::Unit(axis);
-    sim.add_wall(wall::plane{vec3::Zero(), e, -0.5 * e}, glass);
-    sim.add_wall(wall::plane{column * e, -e, 0.5 * e}, glass);
-  }
-  sim.gravity({0, 0, -9.81});
-  sim.time_step(f * sim.rayleigh_time_step());
-  sim.on_warning([](const std::string&) {});
-  const auto start = clock_type::now();
-  sim.run(0.8);
-  const double s = std::chrono::duration<double>(clock_type::now() - start).count();
-  return {flank_angle(sim, vec3(column / 2, column / 2, 0), r), s};
-}
-
-template <class Rolling>
-void heap_curve(std::ofstream& csv, int seeds) {
-  for (double f : {0.02, 0.05, 0.1, 0.2, 0.3, 0.5})
-    for (int seed = 1; seed <= seeds; ++seed) {
-      const heap_result h = heap<Rolling>(f, static_cast<unsigned>(seed));
-      csv << Rolling::name << ',' << f << ',' << seed << ',' << h.seconds << ','
-          << h.angle_degrees << '\n';
-      csv.flush();
-    }
+  add_square_box(sim, column, floor, glass, 0.5);
+  const double seconds = timed_run(sim, f, 0.8);
+  return {flank_angle(sim, vec3(column / 2, column / 2, 0), r), seconds};
 }
 
 // --- shape fidelity and cost ---------------------------------------------------------------
@@ -387,18 +382,18 @@ int main(int argc, char** argv) {
   if (wanted("bulk")) {
     std::ofstream csv(out / "bulk.csv");
     csv << "simulator,dt_over_rayleigh,seed,seconds,packing\n";
-    bulk_curve<rolling::none>(csv, seeds);
-    bulk_curve<rolling::constant_torque>(csv, seeds);
-    bulk_curve<rolling::rvd>(csv, seeds);
-    bulk_curve<rolling::viscous>(csv, seeds);
+    seeded_curve<rolling::none>(csv, seeds, pour<rolling::none>);
+    seeded_curve<rolling::constant_torque>(csv, seeds, pour<rolling::constant_torque>);
+    seeded_curve<rolling::rvd>(csv, seeds, pour<rolling::rvd>);
+    seeded_curve<rolling::viscous>(csv, seeds, pour<rolling::viscous>);
   }
   if (wanted("heap")) {
     std::ofstream csv(out / "heap.csv");
     csv << "simulator,dt_over_rayleigh,seed,seconds,angle_degrees\n";
-    heap_curve<rolling::none>(csv, seeds);
-    heap_curve<rolling::constant_torque>(csv, seeds);
-    heap_curve<rolling::rvd>(csv, seeds);
-    heap_curve<rolling::viscous>(csv, seeds);
+    seeded_curve<rolling::none>(csv, seeds, heap<rolling::none>);
+    seeded_curve<rolling::constant_torque>(csv, seeds, heap<rolling::constant_torque>);
+    seeded_curve<rolling::rvd>(csv, seeds, heap<rolling::rvd>);
+    seeded_curve<rolling::viscous>(csv, seeds, heap<rolling::viscous>);
   }
   std::printf("wrote the CSV files in %s\n", out.c_str());
 }

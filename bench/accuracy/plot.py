@@ -27,6 +27,18 @@ def by_simulator(data):
     return curves
 
 
+def finish(fig, axes, out, title=None):
+    """Grid and legend on every axis, the title, and the figure written to out."""
+    for ax in axes:
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend(fontsize=7)
+    if title:
+        fig.suptitle(title)
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+
+
 def error_against_time(data, step_key, title, ylabel, out, columns=("error",)):
     fig, axes = plt.subplots(1, len(columns), figsize=(6.4 * len(columns), 4.8), squeeze=False)
     for ax, column in zip(axes[0], columns):
@@ -38,12 +50,7 @@ def error_against_time(data, step_key, title, ylabel, out, columns=("error",)):
                 ax.annotate(r[step_key], (xi, yi), fontsize=6, alpha=0.6)
         ax.set_xlabel("wall time per run [s]")
         ax.set_ylabel(column.replace("_", " ") if column != "error" else ylabel)
-        ax.grid(True, which="both", alpha=0.3)
-        ax.legend(fontsize=7)
-    fig.suptitle(title)
-    fig.tight_layout()
-    fig.savefig(out, dpi=110)
-    plt.close(fig)
+    finish(fig, axes[0], out, title)
 
 
 def seeded(data, out, column, quantity, scene, title):
@@ -72,13 +79,7 @@ def seeded(data, out, column, quantity, scene, title):
     right.set_xscale("log")
     right.set_xlabel(f"wall time per {scene} [s]")
     right.set_ylabel("|mean - mean at 0.02 T_R| (bars: seed spread)")
-    for ax in (left, right):
-        ax.grid(True, which="both", alpha=0.3)
-        ax.legend(fontsize=7)
-    fig.suptitle(title)
-    fig.tight_layout()
-    fig.savefig(out, dpi=110)
-    plt.close(fig)
+    finish(fig, (left, right), out, title)
 
 
 def shape(data, out):

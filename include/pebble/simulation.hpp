@@ -783,7 +783,7 @@ class simulation {
     ledger_.clear_records(threads());
     auto contacts = [&](unsigned t) { evaluate_contacts(t); };
     in_parallel(contacts);
-    if (threads() > 1) for_bodies([&](index_range r, unsigned) { gather_spills(r); });
+    if (threads() > 1) for_bodies([&](index_range r, unsigned t) { gather_spills(r, t); });
     walls_.for_each_set([&](auto& set) {
       const std::size_t walls = set.walls.size();
       for (std::size_t w = 0; w < walls; ++w) {
@@ -819,10 +819,11 @@ class simulation {
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
 
-  /// Adds the loads spilled onto the bodies of r.
-  PEBBLE_HOT void gather_spills(index_range r) noexcept {
-    for (const work_share& share : shares_)
-      for (const spilled_load& s : share.spills)
+  /// Adds the loads spilled onto the bodies of r, thread t's: only earlier threads spill onto
+  /// them.
+  PEBBLE_HOT void gather_spills(index_range r, unsigned t) noexcept {
+    for (unsigned earlier = 0; earlier < t; ++earlier)
+      for (const spilled_load& s : shares_[earlier].spills)
         if (s.body >= r.first && s.body < r.last) {
           bodies_.force[s.body] += s.force;
           bodies_.torque[s.body] += s.torque;
