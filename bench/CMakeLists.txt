@@ -47,3 +47,6 @@ target_compile_definitions(bench_step_probe PRIVATE PEBBLE_BENCH_CACHE_DIR="${PE
 pebble_add_benchmark(bench_clump_bed SOURCES clump_bed.cpp)
 target_include_directories(bench_clump_bed PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(bench_clump_bed PRIVATE PEBBLE_BENCH_CACHE_DIR="${PEBBLE_BENCH_CACHE_DIR}")
+
+# One orientation update and one fused advance per body (rotation schemes, body state).
+pebble_add_benchmark(bench_body_update SOURCES body_update.cpp)

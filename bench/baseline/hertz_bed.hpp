@@ -21,6 +21,7 @@ class hertz_baseline {
   };
   struct pair_constants {
     double effective_young, effective_shear, damping_ratio, friction;
+    double shear_young_root = 0;  ///< sqrt(G*/E*), set by the constructor
   };
 
   hertz_baseline(const std::vector<vec3>& x, const std::vector<double>& r, double density,
@@ -34,8 +35,8 @@ class hertz_baseline {
         f_prev_(v_),
         t_prev_(v_),
         r_(r),
-        pp_(particle),
-        pw_(wall),
+        pp_(with_root(particle)),
+        pw_(with_root(wall)),
         gravity_(gravity),
         dt_(dt),
         skin_(skin) {
@@ -87,6 +88,11 @@ class hertz_baseline {
 
   static constexpr double sqrt_five_sixths = 0.91287092917527685576;
 
+  static pair_constants with_root(pair_constants c) {
+    c.shear_young_root = std::sqrt(c.effective_shear / c.effective_young);
+    return c;
+  }
+
   /// Hertz-Mindlin on one contact; returns the force on i and updates the spring.
   vec3 hertz_mindlin(const vec3& n, double overlap, const vec3& v_rel, double radius, double mass,
                      const pair_constants& c, vec3& spring) const {
@@ -95,19 +101,26 @@ class hertz_baseline {
     const double a = std::sqrt(radius * overlap);
     const double sn = 2 * c.effective_young * a, st = 8 * c.effective_shear * a;
     const double damp = -2 * sqrt_five_sixths * c.damping_ratio;
-    const double fn = std::max(0.0, 2.0 / 3.0 * sn * overlap + damp * std::sqrt(sn * mass) * vn);
+    const double root = std::sqrt(sn * mass);
+    const double fn = std::max(0.0, 2.0 / 3.0 * sn * overlap + damp * root * vn);
     const double before = spring.squaredNorm();
     if (before != 0) {
-      spring -= spring.dot(n) * n;
-      const double after = spring.squaredNorm();
-      if (after > 0) spring *= std::sqrt(before / after);
+      const double along = spring.dot(n);
+      spring -= along * n;
+      const double share = along * along / before;
+      if (share < 1e-4) {
+        spring *= 1 + share * (1.0 / 2 + share * (3.0 / 8 + share * (5.0 / 16 + share * (35.0 / 128))));
+      } else {
+        const double after = spring.squaredNorm();
+        if (after > 0) spring *= std::sqrt(before / after);
+      }
     }
     spring += vt * dt_;
-    vec3 ft = -damp * std::sqrt(st * mass) * vt - st * spring;
+    vec3 ft = -damp * (2 * c.shear_young_root * root) * vt - st * spring;
     const double limit = c.friction * fn, ft2 = ft.squaredNorm();
     if (ft2 > limit * limit) {
       ft *= limit / std::sqrt(ft2);
-      spring = -ft / st;
+      spring = ft * (-1 / st);
     }
     return ft - fn * n;
   }
@@ -133,11 +146,13 @@ class hertz_baseline {
         }
         ++touching_;
         const double dist = std::sqrt(dist2), overlap = reach - dist;
-        const vec3 nrm = d / dist;
+        const double mass_sum = inv_m_[i] + inv_m_[j];
+        const double q = 1 / (dist * reach * mass_sum);
+        const vec3 nrm = d * (reach * mass_sum * q);
         const vec3 arm_i = (ri - 0.5 * overlap) * nrm, arm_j = arm_i - d;
         const vec3 v_rel = (vi + wi.cross(arm_i)) - (v_[j] + w_[j].cross(arm_j));
-        const vec3 force = hertz_mindlin(nrm, overlap, v_rel, ri * r_[j] / reach,
-                                         1 / (inv_m_[i] + inv_m_[j]), pp_, spring_[s]);
+        const vec3 force = hertz_mindlin(nrm, overlap, v_rel, ri * r_[j] * dist * mass_sum * q,
+                                         dist * reach * q, pp_, spring_[s]);
         fi += force;
         ti += arm_i.cross(force);
         f_[j] -= force;

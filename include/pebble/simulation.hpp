@@ -869,7 +869,10 @@ class simulation {
         const double distance = std::sqrt(distance2);
         const double overlap = reach - distance;
         note_overlap(violation, bi, bj, overlap, std::min(ri, r[ej]));
-        const vec3 n = d / distance;
+        // 1/distance, R* = r_i r_j / reach and m* = 1 / (1/m_i + 1/m_j) from one division.
+        const double mass_sum = inv_mi + bodies_.inverse_mass[bj];
+        const double reciprocal = 1 / (distance * reach * mass_sum);
+        const vec3 n = d * (reach * mass_sum * reciprocal);
         const vec3 arm_i = element_arm(xi, centre_i, ri, overlap, n);
         const vec3 arm_j = partner_arm(centre_i, arm_i, d, bj);
         const vec3& wj = bodies_.angular_velocity[bj];
@@ -877,8 +880,8 @@ class simulation {
             n,
             overlap,
             (vi + wi.cross(arm_i)) - (bodies_.velocity[bj] + wj.cross(arm_j)),
-            ri * r[ej] / reach,
-            1 / (inv_mi + bodies_.inverse_mass[bj]),
+            ri * r[ej] * distance * mass_sum * reciprocal,
+            distance * reach * reciprocal,
             wi,
             wj,
             inv_ii + bodies_.rolling_inverse_inertia(bj)};

@@ -28,12 +28,11 @@ struct hertz_mindlin {
     const double tangential_stiffness = 8 * p.effective_shear * contact_radius;
     const double damping_factor = -2 * sqrt_five_sixths * p.damping_ratio;  // >= 0
     const double elastic = 2.0 / 3.0 * normal_stiffness * g.overlap;
-    const double normal_damping =
-        damping_factor * std::sqrt(normal_stiffness * g.effective_mass) * g.normal_speed;
-    const double normal = std::max(0.0, elastic + normal_damping);
-    const vec3 tangential_damping = -damping_factor *
-                                    std::sqrt(tangential_stiffness * g.effective_mass) *
-                                    g.tangential_velocity;
+    const double normal_root = std::sqrt(normal_stiffness * g.effective_mass);
+    const double normal = std::max(0.0, elastic + damping_factor * normal_root * g.normal_speed);
+    // sqrt(k_t m*) = sqrt(k_n m*) sqrt(4 G*/E*): one square root fewer per contact.
+    const vec3 tangential_damping =
+        -damping_factor * (2 * p.shear_young_root * normal_root) * g.tangential_velocity;
     const vec3 tangential = detail::spring_force(spring, g, tangential_stiffness,
                                                  tangential_damping, p.friction * normal, dt);
     return {normal, elastic, tangential};

@@ -12,6 +12,7 @@ namespace pebble {
 struct pair_coefficients {
   double effective_young = 0;   ///< E*, 1/E* = (1 - nu_i^2)/E_i + (1 - nu_j^2)/E_j   [Pa]
   double effective_shear = 0;   ///< G*, 1/G* = 2(2 - nu_i)(1 + nu_i)/E_i + (same for j) [Pa]
+  double shear_young_root = 0;  ///< sqrt(G*/E*): the Mindlin damping from the Hertz one
   double damping_ratio = 0;     ///< beta = ln e / sqrt(ln^2 e + pi^2), in (-1, 0]
   double friction = 0;          ///< mu_s
   double rolling_friction = 0;  ///< mu_r (unit set by the rolling model)
@@ -38,6 +39,7 @@ inline pair_coefficients make_pair_coefficients(const resolved_material& a,
   pair_coefficients c;
   c.effective_young = 1 / (normal_compliance(a) + normal_compliance(b));
   c.effective_shear = 1 / (shear_compliance(a) + shear_compliance(b));
+  c.shear_young_root = std::sqrt(c.effective_shear / c.effective_young);
   c.damping_ratio = damping_ratio_from_restitution(p.restitution);
   c.friction = p.friction;
   c.rolling_friction = p.rolling_friction;

@@ -9,6 +9,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <string_view>
@@ -57,7 +58,10 @@ class clump {
   /// Elements as given.
   const std::vector<element>& input_elements() const noexcept { return input_; }
   double volume() const noexcept { return volume_; }
-  /// Principal moments of inertia per unit density, ascending [m^5].
+  /// Principal moments of inertia per unit density, ascending [m^5]. Moments that differ by no
+  /// more than the integration's error estimate (or round-off, 1e-12, for exact and supplied
+  /// properties), relative to the trace, are set to their mean: the body is then a symmetric
+  /// (or spherical) top to every digit it is known to, and the rotation schemes may use that.
   const vec3& principal_inertia() const noexcept { return principal_; }
   /// Centroid in the input frame [m].
   const vec3& centroid() const noexcept { return centroid_; }
@@ -102,12 +106,23 @@ class clump {
     if (axes.determinant() < 0) axes.col(2) = -axes.col(2);  // right-handed body frame
     volume_ = m.volume;
     centroid_ = m.centroid;
-    principal_ = moments;
+    principal_ = equalise_close_moments(moments, std::max(error, 1e-12) * moments.sum());
     frame_ = Eigen::Quaterniond(axes).normalized();
     error_ = error;
     body_.clear();
     for (const auto& e : input_)
       body_.push_back({axes.transpose() * (e.centre - centroid_), e.radius});
+  }
+
+  /// Ascending moments with the pairs closer than `tolerance` set to their mean (all three when
+  /// both gaps are).
+  static vec3 equalise_close_moments(vec3 moments, double tolerance) {
+    const bool low = moments.y() - moments.x() <= tolerance;
+    const bool high = moments.z() - moments.y() <= tolerance;
+    if (low && high) return vec3::Constant(moments.mean());
+    if (low) moments.x() = moments.y() = 0.5 * (moments.x() + moments.y());
+    if (high) moments.y() = moments.z() = 0.5 * (moments.y() + moments.z());
+    return moments;
   }
 
   std::string type_name_;

@@ -266,18 +266,25 @@ struct clump_bodies {
     for (std::uint32_t b = r.first; b < r.last; ++b) angular_momentum[b] += before * torque[b];
     turn(drift_time, r);
     double largest = 0, checksum = 0;
+    // The new state is kept in locals and only stored: read back, a vector stored in parts
+    // cannot be forwarded to its load, which stalled this loop.
     for (std::uint32_t b = r.first; b < r.last; ++b) {
       const vec3 a = gravity + inverse_mass[b] * force[b];
-      const vec3 v = velocity[b] + before * a;
-      position[b] += drift_time * v;
-      velocity[b] = v + after * a;
-      angular_momentum[b] += after * torque[b];
+      const vec3 half = velocity[b] + before * a;
+      const vec3 x = position[b] + drift_time * half, v = half + after * a;
+      const vec3 l = angular_momentum[b] + after * torque[b];
+      position[b] = x;
+      velocity[b] = v;
+      angular_momentum[b] = l;
       const auto frame = traits::frame_of(orientation[b]);
-      angular_velocity[b] = traits::velocity_in(frame, angular_momentum[b], inverse_inertia(b));
-      place_elements(b, frame);
-      for (std::uint32_t e = element_begin[b]; e < element_begin[b + 1]; ++e)
-        largest = std::max(largest, (element_position[e] - reference[e]).squaredNorm());
-      checksum += velocity[b].sum() + angular_momentum[b].sum();
+      angular_velocity[b] = traits::velocity_in(frame, l, inverse_inertia(b));
+      const auto& offsets = types[classes[body_class[b]].type].offsets;
+      for (std::uint32_t e = element_begin[b], k = 0; e < element_begin[b + 1]; ++e, ++k) {
+        const vec3 placed = traits::place_in(x, frame, offsets[k]);
+        element_position[e] = placed;
+        largest = std::max(largest, (placed - reference[e]).squaredNorm());
+      }
+      checksum += v.sum() + l.sum();
     }
     return {largest, std::isfinite(checksum) && std::isfinite(largest)};
   }

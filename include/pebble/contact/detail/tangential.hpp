@@ -13,9 +13,18 @@ namespace pebble::contact::detail {
 inline void rotate_into_tangent_plane(vec3& xi, const vec3& n) noexcept {
   const double before = xi.squaredNorm();
   if (before == 0) return;
-  xi -= xi.dot(n) * n;
-  const double after = xi.squaredNorm();
-  if (after > 0) xi *= std::sqrt(before / after);
+  const double along = xi.dot(n);
+  xi -= along * n;
+  // The length is restored by sqrt(before / after) = (1 - s)^(-1/2), s = along^2 / before the
+  // share of xi that left the plane. The plane turns little per step: below s = 1e-4 the series
+  // to s^4 equals the root to round-off, without the square root.
+  const double s = along * along / before;
+  if (s < 1e-4) {
+    xi *= 1 + s * (1.0 / 2 + s * (3.0 / 8 + s * (5.0 / 16 + s * (35.0 / 128))));
+  } else {
+    const double after = xi.squaredNorm();
+    if (after > 0) xi *= std::sqrt(before / after);
+  }
 }
 
 /// Advances the spring by v_t dt and returns F_t = -stiffness xi + damping, capped at
@@ -37,7 +46,7 @@ inline vec3 spring_force(tangential_spring& spring, const geometry& g, double st
   const double f2 = f.squaredNorm();
   if (f2 > friction_limit * friction_limit) {
     f *= friction_limit / std::sqrt(f2);
-    xi = -f / stiffness;
+    xi = f * (-1 / stiffness);
   }
   return f;
 }
