@@ -135,6 +135,34 @@ TEST_CASE("the general integrator agrees with the exact axisymmetric one on axis
   CHECK(std::abs((general.frame() * vec3::UnitX()).dot(axis)) == doctest::Approx(1).epsilon(1e-6));
 }
 
+TEST_CASE("moments equal within the integration error are made equal; distinct ones are kept") {
+  // An equilateral tri-sphere clump is a symmetric top: the grid leaves its two in-plane moments
+  // a few 1e-8 apart, below the error estimate, and they become one.
+  const double side = 0.005, h = side * std::sqrt(3.0) / 2;
+  const clump tri("tri", {{{0, 0, 0}, 0.005}, {{side, 0, 0}, 0.005}, {{side / 2, h, 0}, 0.005}});
+  CHECK(tri.principal_inertia().x() == tri.principal_inertia().y());
+  CHECK(tri.principal_inertia().z() > 1.3 * tri.principal_inertia().y());
+  // Moved by 2 % of the side off the equilateral layout, the gap exceeds the error: kept.
+  const clump bent("bent", {{{0, 0, 0}, 0.005}, {{side, 0, 0}, 0.005}, {{side / 2, 1.02 * h, 0}, 0.005}});
+  const vec3 i = bent.principal_inertia();
+  CHECK(i.y() - i.x() > 10 * bent.error_estimate() * i.sum());
+  // Supplied moments: equal to round-off (1e-12 of the trace) become equal, all three at once
+  // when both gaps are; a gap of 1e-6 stays.
+  const auto supplied = [](const vec3& moments) {
+    return clump("s", {{vec3::Zero(), 0.01}},
+                 mass_properties{1, vec3::Zero(), moments.asDiagonal()})
+        .principal_inertia();
+  };
+  const vec3 near = supplied({1, 1 + 1e-13, 2});
+  CHECK(near.x() == near.y());
+  CHECK(near.x() == doctest::Approx(1 + 0.5e-13).epsilon(1e-15));
+  CHECK(near.z() == 2);
+  const vec3 spherical = supplied({1, 1 + 1e-13, 1 - 1e-13});
+  CHECK((spherical.x() == spherical.y() && spherical.y() == spherical.z()));
+  const vec3 apart = supplied({1, 1 + 1e-6, 2});
+  CHECK(apart.y() - apart.x() == doctest::Approx(1e-6).epsilon(1e-6));
+}
+
 TEST_CASE("bad clumps are refused naming the type and the element") {
   const auto message = [](auto&& make) { return test::message_of(make); };
   CHECK(message([] { axisymmetric_clump("rod", {}); }) ==

@@ -104,6 +104,49 @@ TEST_CASE("symmetric top: the axis precesses about L at |L| / I_t") {
 
 namespace {
 
+/// A free general clump with supplied symmetric moments (I_t, I_t, I_s): the exact orientation
+/// is q(t) = R_L(|L| t / I_t) q0 R_e((1/I_s - 1/I_t) L_e t), e the body's symmetry axis, L_e
+/// the component of L along it. Returns the angle between simulated and exact orientation after
+/// `turns` precession periods at `steps_per_turn`.
+double symmetric_clump_error(double transverse, double axial, double turns, int steps_per_turn) {
+  materials mats;
+  const auto m = mats.add({.density = 1, .young_modulus = 1e7, .poisson_ratio = 0.3});
+  mats.pair(m, m, {.restitution = 1});
+  simulation<test::shaped<shape::clump, integrate::rotation::splitting>> sim(mats);
+  const shape::clump top("top", {{vec3::Zero(), 0.1}},
+                         shape::mass_properties{1, vec3::Zero(),
+                                                vec3(transverse, transverse, axial).asDiagonal()});
+  const quaternion q0(Eigen::AngleAxisd(0.6, vec3(1, -2, 0.5).normalized()));
+  sim.add(top, m, vec3::Zero(), q0, vec3::Zero(), vec3(3, -1, 7));
+  sim.on_warning([](const std::string&) {});
+  // The principal moments ascend: the symmetry axis is the body's first axis for a prolate top.
+  const vec3 e = axial < transverse ? vec3::UnitX() : vec3::UnitZ();
+  const vec3 l = sim.angular_momentum(0);
+  const double precession = l.norm() / transverse;
+  const double spin = (1 / axial - 1 / transverse) * l.dot(q0 * e);
+  sim.time_step(2 * M_PI / precession / steps_per_turn);
+  for (long k = 0; k < std::lround(turns * steps_per_turn); ++k) sim.step();
+  const double t = sim.time();
+  const quaternion exact = quaternion(Eigen::AngleAxisd(precession * t, l.normalized())) * q0 *
+                           quaternion(Eigen::AngleAxisd(spin * t, e));
+  return sim.orientation(0).angularDistance(exact);
+}
+
+}  // namespace
+
+TEST_CASE("symmetric general clump: the splitting turns it exactly") {
+  // Oblate and prolate tops; 7 and 200 steps per turn exceed the tangent's series range, 2000
+  // stay inside it.
+  for (const double axial : {1.8, 0.4})
+    for (const int steps : {7, 200, 2000}) {
+      CAPTURE(axial);
+      CAPTURE(steps);
+      CHECK(symmetric_clump_error(1.0, axial, 20, steps) < 1e-10);
+    }
+}
+
+namespace {
+
 /// Largest relative error of the mechanical energy (kinetic, gravitational, normal springs) of a
 /// spinning tri-sphere clump bouncing elastically, without friction, on a rigid plane for 0.5 s,
 /// at time step fraction f of the Rayleigh time.

@@ -9,10 +9,10 @@
 // A symmetric top (two equal principal moments I_t, the third I_s about the symmetry axis e)
 // needs no splitting: T = |L|^2 / (2 I_t) + (1/I_s - 1/I_t) L_e^2 / 2, whose two flows commute
 // (|L| is kept by every rotation at fixed L, L_e by both), is solved exactly by a turn about
-// the space-frame L by |L| h / I_t and a turn about e by (1/I_s - 1/I_t) L_e h (Goldstein's
-// free symmetric top). The axis of an axisymmetric clump turns by the first alone; a general
-// clump whose moments are equal in pairs (shape::clump makes moments that agree within its
-// integration error equal) turns by both, for less than half the cost of the five turns.
+// the space-frame L by |L| h / I_t and a turn about e by (1/I_s - 1/I_t) L_e h (Landau &
+// Lifshitz, Mechanics, sections 33 and 35). The axis of an axisymmetric clump turns by the
+// first alone; a general clump whose moments are equal in pairs (shape::clump makes moments
+// that agree within its integration error equal) turns by both, cheaper than the five turns.
 #include <pebble/integrate/rotation/inertia.hpp>
 
 #include <cmath>
