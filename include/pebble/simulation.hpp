@@ -251,6 +251,7 @@ class simulation {
     prepare();
     stepper s{*this};
     integrator::step(s, dt_);
+    gather_pending_spills();
     time_ += dt_;
     ++steps_;
   }
@@ -433,7 +434,7 @@ class simulation {
     }
     void evaluate_loads() {
       s.refresh_neighbors();
-      s.evaluate_loads();
+      s.evaluate_loads(spill_gathering::with_next_body_pass);
     }
     void correct(double h) requires keeps_previous_loads {
       s.for_bodies([&](index_range r, unsigned) { s.bodies_.kick_correction(h, r); });
@@ -639,11 +640,34 @@ class simulation {
     team_.run(task);
   }
 
-  /// Calls f(bodies, t) with thread t's share of the bodies, on every thread.
+  /// Calls f(bodies, t) on every thread t with an even share of the bodies: the body passes
+  /// cost the same for every body, unlike the contact pass, whose split (share_work) follows
+  /// its measured time (in a pour onto a floor the bottom bodies carry the contacts). After a
+  /// contact pass whose spilled loads are still to be added, the pass runs instead on the
+  /// contact split, each thread first adding the spills onto its bodies: one task instead of
+  /// two, on loads still in the cache of the thread that summed them.
   template <class F>
   void for_bodies(F&& f) {
-    auto task = [&](unsigned t) { f(shares_[t].bodies, t); };
+    const auto bodies = static_cast<std::uint32_t>(bodies_.size());
+    if (spills_pending_) {
+      auto task = [&](unsigned t) {
+        gather_spills(shares_[t].bodies, t);
+        f(shares_[t].bodies, t);
+      };
+      in_parallel(task);
+      spills_pending_ = false;
+      return;
+    }
+    auto task = [&](unsigned t) { f(share_of(bodies, threads(), t), t); };
     in_parallel(task);
+  }
+
+  /// Adds the loads that the last contact pass spilled, if still pending.
+  void gather_pending_spills() {
+    if (!spills_pending_) return;
+    auto gather = [&](unsigned t) { gather_spills(shares_[t].bodies, t); };
+    in_parallel(gather);
+    spills_pending_ = false;
   }
 
   /// Load evaluations between two splits of the work when the lists are not rebuilt.
@@ -657,6 +681,7 @@ class simulation {
   /// Runs after every list build, every evaluations_per_split evaluations and on a change of
   /// thread count.
   void share_work() {
+    gather_pending_spills();  // they belong to the shares about to change
     const auto bodies = static_cast<std::uint32_t>(bodies_.size());
     const auto rows = static_cast<std::uint32_t>(pair_list_.rows());
     double measured = 0;
@@ -777,13 +802,18 @@ class simulation {
     }
   };
 
-  void evaluate_loads() {
+  /// When the loads spilled between threads are added: at once, or by the next body pass of the
+  /// step (for_bodies), which then needs no task of its own.
+  enum class spill_gathering { now, with_next_body_pass };
+
+  void evaluate_loads(spill_gathering gathering = spill_gathering::now) {
     if (threads() > 1 && ++evaluations_since_split_ > evaluations_per_split) share_work();
     bodies_.keep_previous_loads();
     ledger_.clear_records(threads());
     auto contacts = [&](unsigned t) { evaluate_contacts(t); };
     in_parallel(contacts);
-    if (threads() > 1) for_bodies([&](index_range r, unsigned t) { gather_spills(r, t); });
+    spills_pending_ = threads() > 1;
+    if (gathering == spill_gathering::now) gather_pending_spills();
     walls_.for_each_set([&](auto& set) {
       const std::size_t walls = set.walls.size();
       for (std::size_t w = 0; w < walls; ++w) {
@@ -1044,6 +1074,7 @@ class simulation {
   std::uint64_t list_builds_ = 0;
   bool lists_stale_ = true;
   bool loads_stale_ = true;
+  bool spills_pending_ = false;  ///< the last contact pass's spills are not yet added
   bool step_checked_ = false;
 };
 
