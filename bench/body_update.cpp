@@ -40,7 +40,7 @@ void turn(benchmark::State& state, const vec3& inverse) {
   for (auto _ : state) {
     std::size_t i = 0;
     constexpr int lanes = 8;
-    if constexpr (requires(rotation::quaternion* q, const vec3* l, const vec3* i) {
+    if constexpr (requires(rotation::quaternion * q, const vec3* l, const vec3* i) {
                     Rotation::template drift_lanes<lanes>(q, l, i, h);
                   }) {
       for (; i + lanes <= b.orientation.size(); i += lanes)
@@ -78,8 +78,8 @@ void advance(benchmark::State& state) {
   const std::vector<vec3> reference = bodies.element_position;
   const double h = 1.86e-5;  // 0.2 T_R of the LAMMPS comparison scene
   for (auto _ : state) {
-    const auto report = bodies.advance(0.5 * h, h, 0.5 * h, vec3(0, 0, -9.81), reference,
-                                       bodies.all());
+    const auto report =
+        bodies.advance(0.5 * h, h, 0.5 * h, vec3(0, 0, -9.81), reference, bodies.all());
     benchmark::DoNotOptimize(report);
   }
   state.SetItemsProcessed(state.iterations() * static_cast<long>(bodies.size()));

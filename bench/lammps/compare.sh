@@ -2,13 +2,16 @@
 # pebble and LAMMPS side by side on the scene of bench/lammps/scene.cpp (docs/benchmarks.md):
 # particle-steps per second of both, one and two threads for pebble and one and two MPI ranks for
 # LAMMPS, and the settled state (mean body height, kinetic energy) of LAMMPS against the scatter
-# of pebble over seeds.
-#   bash bench/lammps/compare.sh [steps] [seeds] [shapes]
+# of pebble over seeds. The timing is also taken in `rounds` interleaved rounds on seed 1 (pebble
+# one thread, LAMMPS one rank, pebble two threads, LAMMPS two ranks), whose median ratios do not
+# depend on how fast this shared machine happens to be during one block of runs.
+#   bash bench/lammps/compare.sh [steps] [seeds] [shapes] [rounds]
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 steps=${1:-20000}
 seeds=${2:-3}
 shapes=${3:-sphere tri}
+rounds=${4:-3}
 work=out/lammps
 bash scripts/install_deps.sh
 if ! command -v lmp >/dev/null; then
@@ -80,4 +83,30 @@ for shape in $shapes; do
       verdict = ld >= first - spacing && ld <= last + spacing ? "agree" : "DISAGREE"
       printf "%s: kinetic energy below 1 %% of its peak from step %d to %d (pebble seeds), %d (LAMMPS): %s within one checkpoint\n", shape, first, last, ld, verdict
     }' "$work"/pebble_${shape}_*_[12].txt "$work/lammps_${shape}_1.log" "$work/lammps_${shape}_2.log"
+done
+
+# Interleaved rounds: body-steps per second of each run, then the median of each ratio.
+pebble_rate() {  # shape threads
+  ./build/bench/bench_lammps_scene "$1" 1 "$work" "$steps" "$2" | awk '/^pebble/ { print $(NF-8) }'
+}
+lammps_rate() {  # shape ranks elements
+  (cd "$work" && "${mpi[@]}" -np "$2" lmp -in "../../bench/lammps/in.$1.lmp" -var data "$1_1.data" \
+     -var steps "$steps" -log "round_$1_$2.log" >/dev/null)
+  awk -v elements="$3" '/^Loop time of/ { print $12 * $9 / $4 / elements }' "$work/round_$1_$2.log"
+}
+median() { sort -g | awk '{ v[NR] = $1 } END { print NR % 2 ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
+for shape in $shapes; do
+  elements=1; [ "$shape" = tri ] && elements=3
+  : >"$work/rounds_$shape.txt"
+  for round in $(seq 1 "$rounds"); do
+    p1=$(pebble_rate "$shape" 1); l1=$(lammps_rate "$shape" 1 "$elements")
+    p2=$(pebble_rate "$shape" 2); l2=$(lammps_rate "$shape" 2 "$elements")
+    echo "$p1 $l1 $p2 $l2" >>"$work/rounds_$shape.txt"
+  done
+  per_core=$(awk '{ print $1 / $2 }' "$work/rounds_$shape.txt" | median)
+  two_cores=$(awk '{ print $3 / $4 }' "$work/rounds_$shape.txt" | median)
+  pebble_threads=$(awk '{ print $3 / $1 }' "$work/rounds_$shape.txt" | median)
+  lammps_ranks=$(awk '{ print $4 / $2 }' "$work/rounds_$shape.txt" | median)
+  printf "%s, median of %d interleaved rounds (seed 1): pebble / LAMMPS per core %.2f, on two cores %.2f; 2 / 1 threads: pebble %.2f, LAMMPS %.2f\n" \
+    "$shape" "$rounds" "$per_core" "$two_cores" "$pebble_threads" "$lammps_ranks"
 done

@@ -143,7 +143,8 @@ TEST_CASE("moments equal within the integration error are made equal; distinct o
   CHECK(tri.principal_inertia().x() == tri.principal_inertia().y());
   CHECK(tri.principal_inertia().z() > 1.3 * tri.principal_inertia().y());
   // Moved by 2 % of the side off the equilateral layout, the gap exceeds the error: kept.
-  const clump bent("bent", {{{0, 0, 0}, 0.005}, {{side, 0, 0}, 0.005}, {{side / 2, 1.02 * h, 0}, 0.005}});
+  const clump bent("bent",
+                   {{{0, 0, 0}, 0.005}, {{side, 0, 0}, 0.005}, {{side / 2, 1.02 * h, 0}, 0.005}});
   const vec3 i = bent.principal_inertia();
   CHECK(i.y() - i.x() > 10 * bent.error_estimate() * i.sum());
   // Supplied moments: equal to round-off (1e-12 of the trace) become equal, all three at once

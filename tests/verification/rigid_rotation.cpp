@@ -113,9 +113,9 @@ double symmetric_clump_error(double transverse, double axial, double turns, int 
   const auto m = mats.add({.density = 1, .young_modulus = 1e7, .poisson_ratio = 0.3});
   mats.pair(m, m, {.restitution = 1});
   simulation<test::shaped<shape::clump, integrate::rotation::splitting>> sim(mats);
-  const shape::clump top("top", {{vec3::Zero(), 0.1}},
-                         shape::mass_properties{1, vec3::Zero(),
-                                                vec3(transverse, transverse, axial).asDiagonal()});
+  const shape::clump top(
+      "top", {{vec3::Zero(), 0.1}},
+      shape::mass_properties{1, vec3::Zero(), vec3(transverse, transverse, axial).asDiagonal()});
   const quaternion q0(Eigen::AngleAxisd(0.6, vec3(1, -2, 0.5).normalized()));
   sim.add(top, m, vec3::Zero(), q0, vec3::Zero(), vec3(3, -1, 7));
   sim.on_warning([](const std::string&) {});

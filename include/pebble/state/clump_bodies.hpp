@@ -193,12 +193,19 @@ struct clump_bodies {
 
   /// World positions of a body's elements from its centre and orientation.
   void place_elements(std::uint32_t b) noexcept {
-    place_elements(b, traits::frame_of(orientation[b]));
+    place_elements(b, position[b], traits::frame_of(orientation[b]),
+                   [](std::uint32_t, const vec3&) {});
   }
-  void place_elements(std::uint32_t b, const typename traits::frame& f) noexcept {
+  /// The same from centre x and frame f, calling placed(e, position) for each element e.
+  template <class Placed>
+  void place_elements(std::uint32_t b, const vec3& x, const typename traits::frame& f,
+                      Placed&& placed) noexcept {
     const auto& offsets = types[classes[body_class[b]].type].offsets;
-    for (std::uint32_t e = element_begin[b], k = 0; e < element_begin[b + 1]; ++e, ++k)
-      element_position[e] = traits::place_in(position[b], f, offsets[k]);
+    for (std::uint32_t e = element_begin[b], k = 0; e < element_begin[b + 1]; ++e, ++k) {
+      const vec3 p = traits::place_in(x, f, offsets[k]);
+      element_position[e] = p;
+      placed(e, p);
+    }
   }
 
   vec3 angular_velocity_of(std::uint32_t b) const noexcept {
@@ -278,12 +285,9 @@ struct clump_bodies {
       angular_momentum[b] = l;
       const auto frame = traits::frame_of(orientation[b]);
       angular_velocity[b] = traits::velocity_in(frame, l, inverse_inertia(b));
-      const auto& offsets = types[classes[body_class[b]].type].offsets;
-      for (std::uint32_t e = element_begin[b], k = 0; e < element_begin[b + 1]; ++e, ++k) {
-        const vec3 placed = traits::place_in(x, frame, offsets[k]);
-        element_position[e] = placed;
+      place_elements(b, x, frame, [&](std::uint32_t e, const vec3& placed) {
         largest = std::max(largest, (placed - reference[e]).squaredNorm());
-      }
+      });
       checksum += v.sum() + l.sum();
     }
     return {largest, std::isfinite(checksum) && std::isfinite(largest)};

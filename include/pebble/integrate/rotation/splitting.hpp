@@ -101,8 +101,8 @@ struct splitting {
   static void store_normalised(quaternion* q, const Lane& w, const Lane (&v)[3]) noexcept {
     const Lane scale = (w.square() + v[0].square() + v[1].square() + v[2].square()).rsqrt();
     for (int l = 0; l < w.size(); ++l)
-      q[l] = quaternion(w[l] * scale[l], v[0][l] * scale[l], v[1][l] * scale[l],
-                        v[2][l] * scale[l]);
+      q[l] =
+          quaternion(w[l] * scale[l], v[0][l] * scale[l], v[1][l] * scale[l], v[2][l] * scale[l]);
   }
 
   /// q <- (1, c L) q (1, p), normalised: the turn about the space-frame L by |L| h / I_t
