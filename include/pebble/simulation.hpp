@@ -642,32 +642,26 @@ class simulation {
 
   /// Calls f(bodies, t) on every thread t with an even share of the bodies: the body passes
   /// cost the same for every body, unlike the contact pass, whose split (share_work) follows
-  /// its measured time (in a pour onto a floor the bottom bodies carry the contacts). After a
-  /// contact pass whose spilled loads are still to be added, the pass runs instead on the
-  /// contact split, each thread first adding the spills onto its bodies: one task instead of
-  /// two, on loads still in the cache of the thread that summed them.
+  /// its measured time (in a pour onto a floor the bottom bodies carry the contacts, and the
+  /// contact split left the thread above them most of the bodies). After a contact pass whose
+  /// spilled loads are still to be added, each thread first adds those on its share: one task
+  /// instead of two.
   template <class F>
   void for_bodies(F&& f) {
     const auto bodies = static_cast<std::uint32_t>(bodies_.size());
-    if (spills_pending_) {
-      auto task = [&](unsigned t) {
-        gather_spills(shares_[t].bodies, t);
-        f(shares_[t].bodies, t);
-      };
-      in_parallel(task);
-      spills_pending_ = false;
-      return;
-    }
-    auto task = [&](unsigned t) { f(share_of(bodies, threads(), t), t); };
+    const bool gather = spills_pending_;
+    auto task = [&](unsigned t) {
+      const index_range r = share_of(bodies, threads(), t);
+      if (gather) gather_spills(r);
+      f(r, t);
+    };
     in_parallel(task);
+    spills_pending_ = false;
   }
 
   /// Adds the loads that the last contact pass spilled, if still pending.
   void gather_pending_spills() {
-    if (!spills_pending_) return;
-    auto gather = [&](unsigned t) { gather_spills(shares_[t].bodies, t); };
-    in_parallel(gather);
-    spills_pending_ = false;
+    if (spills_pending_) for_bodies([](index_range, unsigned) {});
   }
 
   /// Load evaluations between two splits of the work when the lists are not rebuilt.
@@ -849,11 +843,12 @@ class simulation {
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
 
-  /// Adds the loads spilled onto the bodies of r, thread t's: only earlier threads spill onto
-  /// them.
-  PEBBLE_HOT void gather_spills(index_range r, unsigned t) noexcept {
-    for (unsigned earlier = 0; earlier < t; ++earlier)
-      for (const spilled_load& s : shares_[earlier].spills)
+  /// Adds the loads spilled onto the bodies of r, from every thread's list in thread order (a
+  /// body's spills come from the threads before its owner in the contact split; r need not be
+  /// a share of that split).
+  PEBBLE_HOT void gather_spills(index_range r) noexcept {
+    for (const work_share& share : shares_)
+      for (const spilled_load& s : share.spills)
         if (s.body >= r.first && s.body < r.last) {
           bodies_.force[s.body] += s.force;
           bodies_.torque[s.body] += s.torque;
