@@ -295,7 +295,8 @@ struct clump_bodies {
 
   /// Turns the bodies of r for h at their current angular momentum, eight at a time where the
   /// scheme offers it (its chains of dependent operations then overlap; measured: the
-  /// splitting's cost per body falls from 62 to 33 ns).
+  /// splitting's cost per body fell from 62 to 33 ns, and with its lanes in vector registers
+  /// to 19; docs/benchmarks.md).
   void turn(double h, index_range r) noexcept {
     std::uint32_t b = r.first;
     constexpr int lanes = 8;

@@ -62,7 +62,8 @@ struct splitting {
   /// u = x (1 + x^2/3), x = phi/2, the start of the series of tan(phi/2): its angle 2 atan(u)
   /// differs from phi by O(phi^5). It is the exact flow of a sub-Hamiltonian G(L_k) with
   /// G' = angle / t, so the scheme stays symplectic, time-reversible and exact in L. No sine or
-  /// cosine, and one square root: the product of unnormalised factors is normalised once.
+  /// cosine: the product of unnormalised factors is normalised once, by one reciprocal square
+  /// root. A symmetric top takes its exact two turns instead (drift_lanes).
   static quaternion drift(const quaternion& q, const vec3& momentum, const vec3& inverse_principal,
                           double h) noexcept {
     return one_lane(q, momentum, inverse_principal, h);
