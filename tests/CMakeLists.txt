@@ -20,6 +20,7 @@ pebble_add_test(test_convergence SOURCES verification/convergence.cpp LABELS ver
 pebble_add_test(test_neighbor SOURCES neighbor/verlet_list.cpp LABELS neighbor)
 pebble_add_test(test_validation SOURCES core/validation.cpp LABELS core)
 pebble_add_test(test_threads SOURCES core/threads.cpp LABELS core)
+pebble_add_test(test_sorting SOURCES core/sorting.cpp LABELS core)
 # Clump shapes x rolling x integrator, one translation unit per shape.
 foreach(shape axisymmetric_clump clump)
   pebble_add_test(test_laws_${shape} SOURCES laws/clump_laws.cpp LABELS laws)

@@ -133,7 +133,9 @@ inline bed settled_bed(std::size_t n) {
   return b;
 }
 
-/// A simulator of configuration Cfg holding the bed, at dt = 0.2 T_R, skin 0.1 d.
+/// A simulator of configuration Cfg holding the bed, at dt = 0.2 T_R, skin 0.1 d, with the
+/// bodies kept in the bed's order (no spatial sorting): the hand-written baseline keeps that
+/// order, and the two must do the same work.
 template <class Cfg, class Contact = typename Cfg::contact>
 simulation<Cfg> load_bed(const bed& b, const bed_materials& m, Contact law = {}) {
   simulation<Cfg> sim(m.mats, law);
@@ -143,6 +145,7 @@ simulation<Cfg> load_bed(const bed& b, const bed_materials& m, Contact law = {})
   sim.gravity({0, 0, -9.81});
   sim.time_step(0.2 * sim.rayleigh_time_step());
   sim.skin(0.1 * bead_diameter);
+  sim.sort_interval(0);
   return sim;
 }
 

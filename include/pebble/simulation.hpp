@@ -14,6 +14,7 @@
 #include <pebble/detail/contact_kernel.hpp>
 #include <pebble/detail/thread_team.hpp>
 #include <pebble/detail/wall_store.hpp>
+#include <pebble/neighbor/cell_grid.hpp>
 #include <pebble/neighbor/verlet_list.hpp>
 #include <pebble/observe/energy_ledger.hpp>
 #include <pebble/state/body_store.hpp>
@@ -131,7 +132,8 @@ class simulation {
     const auto& ex = bodies_.element_positions();
     const auto& er = bodies_.element_radii();
     for (std::uint32_t e = 0; e < ex.size(); ++e)
-      check_not_behind(detail::concat("add_wall: particle #", bodies_.body_of(e)), ex[e], er[e],
+      check_not_behind(detail::concat("add_wall: particle #", particle_in_slot_[bodies_.body_of(e)]),
+                       ex[e], er[e],
                        wall, set.walls.size());
     set.walls.push_back(wall);
     set.material.push_back(mat.index);
@@ -173,6 +175,16 @@ class simulation {
                              detail::bound::closed);
     overlap_limit_ = fraction;
   }
+
+  /// Bodies are re-stored in spatial order at the first neighbour-list build and then at the
+  /// first build at least `steps` steps after the last sort (default 1000; 0: never, the bodies
+  /// stay in the order they were added). The order is that of the cells of the neighbour grid
+  /// with the box's shortest axis fastest and its longest slowest: bodies near in space are near
+  /// in memory, and the threads' shares (ranges of bodies) become slabs across the longest axis,
+  /// so that the fewest contacts and cache lines cross between them. Particle indices never
+  /// change; only bodies() shows the storage order (see slot_of, particle_at).
+  void sort_interval(std::uint64_t steps) noexcept { sort_interval_ = steps; }
+  std::uint64_t sort_interval() const noexcept { return sort_interval_; }
 
   /// Largest thread count threads() accepts.
   static constexpr unsigned max_threads = 256;
@@ -305,8 +317,20 @@ class simulation {
   material_id material_of(std::uint32_t i) const { return {bodies_.material[checked(i)]}; }
   const materials& material_registry() const noexcept { return materials_; }
   const detail::pair_table& pair_table() const noexcept { return pairs_; }
-  /// Read-only structure-of-arrays view of the bodies, for observers and writers.
+  /// Read-only structure-of-arrays view of the bodies, for observers and writers, in storage
+  /// order: its body s is particle particle_at(s), and the order changes when the bodies are
+  /// sorted (sort_interval).
   const auto& bodies() const noexcept { return bodies_; }
+  /// Where particle i is stored in bodies().
+  std::uint32_t slot_of(std::uint32_t i) const { return checked(i); }
+  /// The particle stored at `slot` of bodies().
+  std::uint32_t particle_at(std::uint32_t slot) const {
+    if (slot >= bodies_.size())
+      throw invalid_parameter(detail::concat("particle_at: slot ", slot,
+                                             " is outside the allowed range [0, ", bodies_.size(),
+                                             ")"));
+    return particle_in_slot_[slot];
+  }
 
   void set_position(std::uint32_t i, const vec3& x) {
     detail::require_finite_vector(detail::concat("set_position: particle #", i), x);
@@ -369,11 +393,13 @@ class simulation {
   void for_each_contact(F&& f) const {
     visit_touching([&](const contact::geometry& g, const pair_coefficients&, const history_type&,
                        std::uint32_t i, std::uint32_t j) {
-      f(contact_view{i, j, g.overlap});
+      f(contact_view{particle_in_slot_[i], j == contact_view::wall ? j : particle_in_slot_[j],
+                     g.overlap});
     });
   }
 
-  /// History of the element pair (i, j), or null when they are not neighbour-list candidates.
+  /// History of the element pair (i, j) (elements as numbered in bodies()), or null when they
+  /// are not neighbour-list candidates.
   const history_type* pair_history(std::uint32_t i, std::uint32_t j) const {
     if (i > j) std::swap(i, j);
     if (lists_stale_ || i >= pair_list_.rows()) return nullptr;
@@ -442,11 +468,12 @@ class simulation {
     }
   };
 
+  /// The storage slot of particle i, which must exist.
   std::uint32_t checked(std::uint32_t i) const {
     if (i >= bodies_.size())
       throw invalid_parameter(detail::concat(
           "particle index ", i, " is outside the allowed range [0, ", bodies_.size(), ")"));
-    return i;
+    return slot_of_particle_[i];
   }
 
   void require_bodies(const char* what) const {
@@ -500,7 +527,10 @@ class simulation {
   std::uint32_t body_added(material_id mat) {
     particle_materials_[mat.index] = true;
     scene_changed();
-    return static_cast<std::uint32_t>(bodies_.size() - 1);
+    const auto added = static_cast<std::uint32_t>(bodies_.size() - 1);  // its slot and its index
+    slot_of_particle_.push_back(added);
+    particle_in_slot_.push_back(added);
+    return added;
   }
 
   /// A particle material needs pairs with itself, the other particles' and the walls'
@@ -585,6 +615,9 @@ class simulation {
       for (double ri : r) sum += ri;
       skin_ = r.empty() ? 1.0 : 0.2 * sum / static_cast<double>(r.size());
     }
+    if (sort_interval_ > 0 && bodies_.size() > 0 &&
+        (!sorted_once_ || steps_ - steps_at_sort_ >= sort_interval_))
+      sort_bodies();
     pair_list_.build(
         x, r, skin_,
         [&](std::uint32_t i, std::uint32_t j) { return bodies_.body_of(i) != bodies_.body_of(j); },
@@ -607,6 +640,30 @@ class simulation {
     lists_stale_ = false;
     ++list_builds_;
     share_work();
+  }
+
+  /// Re-stores the bodies in the cell order of their centres (see sort_interval), renumbering
+  /// the lists' pairs and candidates so that the build that follows keeps their histories.
+  void sort_bodies() {
+    gather_pending_spills();  // spills name bodies by slot
+    double largest = 0;
+    for (double ri : bodies_.element_radii()) largest = std::max(largest, ri);
+    sort_grid_.build(bodies_.position, 2 * largest + skin_);
+    const std::vector<std::uint32_t>& old_of_new = sort_grid_.cell_order();
+    std::vector<std::uint32_t> element_old_of_new;
+    bodies_.reorder(old_of_new, element_old_of_new);
+    std::vector<std::uint32_t> new_of_old(element_old_of_new.size());
+    for (std::uint32_t e = 0; e < new_of_old.size(); ++e) new_of_old[element_old_of_new[e]] = e;
+    pair_list_.renumber(new_of_old);
+    walls_.for_each_set([&](auto& set) {
+      for (auto& candidates : set.candidates) candidates.renumber(new_of_old);
+    });
+    state::reorder(old_of_new, particle_in_slot_);
+    for (std::uint32_t slot = 0; slot < particle_in_slot_.size(); ++slot)
+      slot_of_particle_[particle_in_slot_[slot]] = slot;
+    for (work_share& share : shares_) share.contact_seconds = 0;  // timed in the old order
+    sorted_once_ = true;
+    steps_at_sort_ = steps_;
   }
 
   struct overlap_violation {
@@ -763,7 +820,7 @@ class simulation {
                  &w = bodies_.angular_velocity[b];
       if (is_finite(x) && is_finite(v) && is_finite(w)) continue;
       throw simulation_error(detail::concat(
-          "the state of particle #", b, " became non-finite at step ", steps_ + 1, " (t = ", time_,
+          "the state of particle #", particle_in_slot_[b], " became non-finite at step ", steps_ + 1, " (t = ", time_,
           " s): position (", x.x(), ", ", x.y(), ", ", x.z(), "), velocity (", v.x(), ", ", v.y(),
           ", ", v.z(), "), angular velocity (", w.x(), ", ", w.y(), ", ", w.z(),
           "); the time step is probably too large for the contact stiffness"));
@@ -858,9 +915,9 @@ class simulation {
   [[noreturn]] void report_overlap(const overlap_violation& violation) const {
     const std::string other = violation.j == contact_view::wall
                                   ? std::string("a wall")
-                                  : detail::concat("particle #", violation.j);
+                                  : detail::concat("particle #", particle_in_slot_[violation.j]);
     throw simulation_error(detail::concat(
-        "runaway overlap at step ", steps_ + 1, " (t = ", time_, " s): particle #", violation.i,
+        "runaway overlap at step ", steps_ + 1, " (t = ", time_, " s): particle #", particle_in_slot_[violation.i],
         " overlaps ", other, " by ", violation.overlap, " m, above the limit ", violation.limit,
         " m (overlap_limit times the smaller radius); the time step is too large or the "
         "contact too soft for the load"));
@@ -1049,6 +1106,12 @@ class simulation {
   [[no_unique_address]] wall_store walls_;
   [[no_unique_address]] detail::ledger_recorder<has_energy_ledger> ledger_;
   std::vector<vec3> reference_positions_;  // element positions at the last list build
+  // Spatial sorting: where each particle is stored and which particle each slot holds.
+  std::vector<std::uint32_t> slot_of_particle_, particle_in_slot_;
+  neighbor::cell_grid sort_grid_;
+  std::uint64_t sort_interval_ = 1000;
+  std::uint64_t steps_at_sort_ = 0;
+  bool sorted_once_ = false;
   typename bodies_type::advance_report moved_;
   // Threads: the team (none for one thread) and what each thread owns.
   detail::team_handle team_;

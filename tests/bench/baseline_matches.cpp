@@ -38,6 +38,7 @@ TEST_CASE("the hand-written Hertz-Mindlin baseline reproduces the composed simul
   sim.gravity({0, 0, -9.81});
   sim.time_step(0.2 * sim.rayleigh_time_step());
   sim.skin(0.001);
+  sim.sort_interval(0);  // the baseline keeps the bodies in the order they were given
   const auto& pp = sim.pair_table()(m.glass.index, m.glass.index);
   const auto& pw = sim.pair_table()(m.glass.index, m.steel.index);
   bench::hertz_baseline base(

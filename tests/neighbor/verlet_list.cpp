@@ -1,10 +1,13 @@
 // The neighbour search against brute force, for polydisperse packings (size ratio 5 and 10),
-// and contact histories across rebuilds.
+// and contact histories across rebuilds and renumberings.
 #include <pebble/neighbor/verlet_list.hpp>
+#include <pebble/neighbor/wall_list.hpp>
 #include <pebble/pebble.hpp>
 
 #include <doctest/doctest.h>
 
+#include <algorithm>
+#include <numeric>
 #include <random>
 #include <set>
 #include <support/scenes.hpp>
@@ -16,6 +19,7 @@ using namespace pebble;
 
 struct counted_history {
   int value = 0;
+  void mirror() noexcept { value = -value; }  // a sign that follows the pair's sides
 };
 
 using pair_set = std::set<std::pair<std::uint32_t, std::uint32_t>>;
@@ -115,6 +119,87 @@ TEST_CASE("histories of pairs present before and after a rebuild are carried ove
     }
   CHECK(kept > 1000);
   CHECK(fresh > 100);
+}
+
+namespace {
+
+/// A random permutation of n indices: element e becomes new_of_old[e].
+std::vector<std::uint32_t> shuffled(std::size_t n, unsigned seed) {
+  std::vector<std::uint32_t> p(n);
+  std::iota(p.begin(), p.end(), 0u);
+  std::mt19937 rng(seed);
+  std::shuffle(p.begin(), p.end(), rng);
+  return p;
+}
+
+/// The points renumbered: out[new_of_old[e]] = x[e].
+template <class T>
+std::vector<T> renumbered(const std::vector<T>& x, const std::vector<std::uint32_t>& new_of_old) {
+  std::vector<T> out(x.size());
+  for (std::size_t e = 0; e < x.size(); ++e) out[new_of_old[e]] = x[e];
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("renumbering the elements keeps every pair's history for the next build") {
+  std::vector<vec3> x;
+  std::vector<double> r;
+  random_packing(1500, 5, 7, x, r);
+  neighbor::verlet_list<counted_history> list;
+  const double skin = 0.0008;
+  const auto any = [](std::uint32_t, std::uint32_t) { return true; };
+  list.build(x, r, skin, any);
+  const auto tag = [](std::uint32_t i, std::uint32_t j) { return static_cast<int>(i * 7919 + j); };
+  for (std::uint32_t i = 0; i < list.rows(); ++i)
+    for (std::uint32_t s = list.row_begin(i); s < list.row_end(i); ++s)
+      list.history(s).value = tag(i, list.neighbor(s));
+  const pair_set before = listed(list);
+  // Three elements more than the list knows (added since its build), which it must accept.
+  for (int k = 0; k < 3; ++k) {
+    x.emplace_back(0.02 * k, 0.1, 0.1);
+    r.push_back(0.001);
+  }
+  const std::vector<std::uint32_t> new_of_old = shuffled(x.size(), 12);
+  std::vector<std::uint32_t> old_of_new(x.size());
+  for (std::uint32_t e = 0; e < x.size(); ++e) old_of_new[new_of_old[e]] = e;
+  list.renumber(new_of_old);
+  list.build(renumbered(x, new_of_old), renumbered(r, new_of_old), skin, any);
+  std::size_t kept = 0, swapped = 0;
+  for (std::uint32_t i = 0; i < list.rows(); ++i)
+    for (std::uint32_t s = list.row_begin(i); s < list.row_end(i); ++s) {
+      const std::uint32_t a = old_of_new[i], b = old_of_new[list.neighbor(s)];
+      const std::uint32_t lo = std::min(a, b), hi = std::max(a, b);
+      REQUIRE(before.count({lo, hi}) == 1);  // same positions: the same pairs
+      CHECK(list.history(s).value == (a < b ? tag(lo, hi) : -tag(lo, hi)));  // swapped: mirrored
+      ++kept;
+      swapped += a > b;
+    }
+  CHECK(kept == before.size());
+  CHECK(swapped > kept / 4);  // a random renumbering swaps about half
+}
+
+TEST_CASE("renumbering a wall's candidates keeps their histories") {
+  std::vector<vec3> x;
+  std::vector<double> r;
+  random_packing(1500, 5, 8, x, r);
+  const wall::plane floor{{0, 0, 0.01}, {0, 0, 1}};  // candidates: the elements low in the box
+  neighbor::wall_list<counted_history> list;
+  list.build(floor, x, r, 0.001);
+  REQUIRE(list.size() > 100);
+  for (std::size_t k = 0; k < list.size(); ++k)
+    list.history(k).value = static_cast<int>(list.element(k)) + 1;
+  const std::vector<std::uint32_t> new_of_old = shuffled(x.size(), 13);
+  std::vector<std::uint32_t> old_of_new(x.size());
+  for (std::uint32_t e = 0; e < x.size(); ++e) old_of_new[new_of_old[e]] = e;
+  const std::size_t candidates = list.size();
+  list.renumber(new_of_old);
+  list.build(floor, renumbered(x, new_of_old), renumbered(r, new_of_old), 0.001);
+  REQUIRE(list.size() == candidates);
+  for (std::size_t k = 0; k < list.size(); ++k) {
+    if (k > 0) CHECK(list.element(k - 1) < list.element(k));
+    CHECK(list.history(k).value == static_cast<int>(old_of_new[list.element(k)]) + 1);
+  }
 }
 
 TEST_CASE("a list built in pieces, in any order, equals one built whole") {

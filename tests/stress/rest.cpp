@@ -99,8 +99,11 @@ TEST_CASE_TEMPLATE("clumps with all 20 elements in contact at once", Shape,
     for (int k = 0; k < 40000; ++k) sim.step();
     const double weight = sim.mass(0) * g;
     double tilt = 0, spin = 0;
-    const auto& x = sim.bodies().element_positions();  // the top rod's elements are 40 to 59
-    for (std::size_t e = 40; e < 60; ++e) tilt = std::max(tilt, std::abs(x[e].z() - x[40].z()));
+    const auto& stored = sim.bodies();  // the top rod is particle 2
+    const std::uint32_t first = stored.first_element(sim.slot_of(2));
+    const auto& x = stored.element_positions();
+    for (std::uint32_t e = first; e < stored.first_element(sim.slot_of(2) + 1); ++e)
+      tilt = std::max(tilt, std::abs(x[e].z() - x[first].z()));
     for (std::uint32_t b = 0; b < 3; ++b) spin = std::max(spin, sim.angular_velocity(b).norm());
     const observables o = observe(sim);
     MESSAGE(Shape::name, ": ", o.particle_contacts, " element pairs and ", o.wall_contacts,

@@ -2,6 +2,7 @@
 // What a contact law must provide. ContactLaw is the concept; check_contact_law<T>() states each
 // requirement in its own static_assert so that a missing member is named in the error.
 #include <pebble/contact/geometry.hpp>
+#include <pebble/core/history.hpp>
 #include <pebble/core/pair_coefficients.hpp>
 
 #include <concepts>
@@ -32,7 +33,8 @@ concept HasEnergies = HasHistoryType<T> &&
 
 template <class T>
 concept ContactLaw = std::semiregular<T> && HasHistoryType<T> &&
-    std::semiregular<typename T::history_type> && HasEvaluate<T> && HasEnergies<T> &&
+    std::semiregular<typename T::history_type> && MirrorableHistory<typename T::history_type> &&
+    HasEvaluate<T> && HasEnergies<T> &&
     requires(const T law) {
   { T::name } -> std::convertible_to<std::string_view>;
   law.validate();
@@ -42,6 +44,10 @@ template <class T>
 constexpr bool check_contact_law() {
   static_assert(std::semiregular<T>, "a contact law must be a regular value type (its parameters)");
   static_assert(HasHistoryType<T>, "a contact law must name its per-contact history_type");
+  if constexpr (HasHistoryType<T>)
+    static_assert(MirrorableHistory<typename T::history_type>,
+                  "a contact law's history_type needs void mirror() noexcept: the history seen "
+                  "from the other body (re-sorting the bodies may swap a pair's sides)");
   static_assert(HasEvaluate<T>,
                 "a contact law needs: force evaluate(const geometry&, const pair_coefficients&, "
                 "history_type&, double dt) const noexcept");

@@ -24,7 +24,11 @@ struct force {
 /// The tangential spring of PHYSICS.md: the accumulated tangential displacement of i relative
 /// to j, kept in the current tangent plane. A default-constructed value means "no contact".
 struct tangential_spring {
-  vec3 displacement = vec3::Zero();  ///< xi [m]
+  vec3 displacement = vec3::Zero();  ///< xi [m], accumulated from the velocity of i relative to j
+
+  /// The spring seen from j: the neighbour list may swap a pair's sides when the bodies are
+  /// re-sorted, and the relative velocity, hence xi, changes sign with them.
+  void mirror() noexcept { displacement = -displacement; }
 };
 
 }  // namespace pebble::contact

@@ -27,6 +27,8 @@ struct hookean {
   struct history_type {
     tangential_spring spring;
     double normal_stiffness = 0;
+
+    void mirror() noexcept { spring.mirror(); }  // k_n is symmetric in i and j
   };
   static constexpr std::string_view name = "hookean";
 

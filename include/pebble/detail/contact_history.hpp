@@ -7,6 +7,12 @@ template <class Contact, class Rolling>
 struct contact_history {
   typename Contact::history_type contact{};
   [[no_unique_address]] typename Rolling::history_type rolling{};
+
+  /// The history seen from the other body of the pair (see contact::tangential_spring).
+  void mirror() noexcept {
+    contact.mirror();
+    rolling.mirror();
+  }
 };
 
 }  // namespace pebble::detail

@@ -66,7 +66,8 @@ class vtk_writer {
         << "<DataArray type=\"Float64\" Name=\"radius\" format=\"ascii\">\n";
     for (double r : b.element_radii()) out << r << '\n';
     out << "</DataArray>\n<DataArray type=\"Int64\" Name=\"body\" format=\"ascii\">\n";
-    for (std::size_t e = 0; e < n; ++e) out << b.body_of(static_cast<std::uint32_t>(e)) << '\n';
+    for (std::size_t e = 0; e < n; ++e)
+      out << sim.particle_at(b.body_of(static_cast<std::uint32_t>(e))) << '\n';
     out << "</DataArray>\n";
     // Body fields, one value per element (an element shows its body's motion and load).
     std::vector<vec3> per_element(n);

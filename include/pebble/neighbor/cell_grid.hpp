@@ -1,6 +1,9 @@
 #pragma once
 // Linked cells over the bounding box of a set of points: a counting sort of point indices by
-// cell, so that the points of one cell are contiguous. Buffers are reused between builds.
+// cell, so that the points of one cell are contiguous. Cells are numbered with the box's
+// shortest axis fastest and its longest slowest, so that consecutive ranges of the sorted
+// points are slabs across the longest axis: the cut between two such ranges is the smallest
+// cross-section of the box (see simulation::sort_interval). Buffers are reused between builds.
 #include <pebble/core/vec3.hpp>
 
 #include <algorithm>
@@ -26,12 +29,15 @@ class cell_grid {
     }
     if (n == 0) lo = hi = vec3::Zero();
     origin_ = lo;
+    rank_ = {0, 1, 2};  // spatial axis of each rank, fastest first: by extent, ties in x, y, z order
+    std::stable_sort(rank_.begin(), rank_.end(),
+                     [&](int a, int b) { return hi[a] - lo[a] < hi[b] - lo[b]; });
     cell_ = min_cell_size;
     const double max_cells = std::max<double>(64.0, 8.0 * static_cast<double>(n));
     for (;;) {
       double total = 1;
       for (int k = 0; k < 3; ++k) {
-        dims_[k] = static_cast<int>(std::floor((hi[k] - lo[k]) / cell_)) + 1;
+        dims_[k] = static_cast<int>(std::floor((hi[rank_[k]] - lo[rank_[k]]) / cell_)) + 1;
         total *= dims_[k];
       }
       if (total <= max_cells) break;
@@ -55,18 +61,21 @@ class cell_grid {
   /// box of the last build (in practice: one of the points it binned).
   template <class F>
   void for_each_near(const vec3& p, F&& f) const {
-    const std::array<int, 3> c = coordinates(p);
-    const int z0 = std::max(c[2] - 1, 0), z1 = std::min(c[2] + 1, dims_[2] - 1);
-    const int y0 = std::max(c[1] - 1, 0), y1 = std::min(c[1] + 1, dims_[1] - 1);
-    const int x0 = std::max(c[0] - 1, 0), x1 = std::min(c[0] + 1, dims_[0] - 1);
-    for (int z = z0; z <= z1; ++z)
-      for (int y = y0; y <= y1; ++y) {
-        // Cells x0..x1 of one row are contiguous, so their points are one range.
-        const std::uint32_t first = cell_begin_[linear({x0, y, z})];
-        const std::uint32_t last = cell_begin_[linear({x1, y, z}) + 1];
+    const std::array<int, 3> c = coordinates(p);  // by rank: c[0] on the fastest axis
+    const int s0 = std::max(c[2] - 1, 0), s1 = std::min(c[2] + 1, dims_[2] - 1);
+    const int m0 = std::max(c[1] - 1, 0), m1 = std::min(c[1] + 1, dims_[1] - 1);
+    const int f0 = std::max(c[0] - 1, 0), f1 = std::min(c[0] + 1, dims_[0] - 1);
+    for (int s = s0; s <= s1; ++s)
+      for (int m = m0; m <= m1; ++m) {
+        // Cells f0..f1 of one row along the fastest axis are contiguous: one range of points.
+        const std::uint32_t first = cell_begin_[linear({f0, m, s})];
+        const std::uint32_t last = cell_begin_[linear({f1, m, s}) + 1];
         for (std::uint32_t k = first; k < last; ++k) f(sorted_[k]);
       }
   }
+
+  /// The point indices in cell order (within a cell, ascending).
+  const std::vector<std::uint32_t>& cell_order() const noexcept { return sorted_; }
 
   double cell_size() const noexcept { return cell_; }
 
@@ -74,7 +83,8 @@ class cell_grid {
   std::array<int, 3> coordinates(const vec3& p) const noexcept {
     std::array<int, 3> c;
     for (int k = 0; k < 3; ++k)
-      c[k] = std::clamp(static_cast<int>((p[k] - origin_[k]) / cell_), 0, dims_[k] - 1);
+      c[k] = std::clamp(static_cast<int>((p[rank_[k]] - origin_[rank_[k]]) / cell_), 0,
+                        dims_[k] - 1);
     return c;
   }
   std::size_t linear(const std::array<int, 3>& c) const noexcept {
@@ -83,7 +93,8 @@ class cell_grid {
 
   vec3 origin_ = vec3::Zero();
   double cell_ = 1;
-  std::array<int, 3> dims_{1, 1, 1};
+  std::array<int, 3> rank_{0, 1, 2};
+  std::array<int, 3> dims_{1, 1, 1};  ///< cells along each rank's axis
   std::vector<std::uint32_t> cell_begin_, cell_of_, sorted_, fill_;
 };
 

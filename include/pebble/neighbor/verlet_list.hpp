@@ -91,6 +91,42 @@ class verlet_list {
   const History& history(std::uint32_t slot) const noexcept { return history_[slot]; }
   std::size_t size() const noexcept { return neighbor_.size(); }
 
+  /// Renumbers the elements: element e becomes new_of_old[e] (a permutation covering at least
+  /// the listed rows). The pairs and their histories are kept, each in the row of its smaller
+  /// new index and in ascending order, so that the next build carries them over as if the list
+  /// had been built in the new numbering; a pair whose sides swap has its history mirrored
+  /// (History::mirror). Allocates; meant for the rare re-sorting of bodies.
+  void renumber(const std::vector<std::uint32_t>& new_of_old) {
+    const auto n = static_cast<std::uint32_t>(new_of_old.size());
+    std::vector<std::uint32_t> begin(n + 1, 0);
+    const auto for_each_pair = [&](auto&& f) {
+      for (std::uint32_t i = 0; i < rows(); ++i)
+        for (std::uint32_t slot = row_begin_[i]; slot < row_begin_[i + 1]; ++slot) {
+          const std::uint32_t a = new_of_old[i], b = new_of_old[neighbor_[slot]];
+          f(std::min(a, b), std::max(a, b), slot, a > b);
+        }
+    };
+    for_each_pair([&](std::uint32_t row, std::uint32_t, std::uint32_t, bool) { ++begin[row + 1]; });
+    for (std::uint32_t i = 0; i < n; ++i) begin[i + 1] += begin[i];
+    std::vector<std::uint32_t> neighbor(neighbor_.size()), fill(begin.begin(), begin.end() - 1);
+    std::vector<History> history(history_.size());
+    for_each_pair([&](std::uint32_t row, std::uint32_t partner, std::uint32_t slot, bool swapped) {
+      const std::uint32_t k = fill[row]++;
+      neighbor[k] = partner;
+      history[k] = history_[slot];
+      if (swapped) history[k].mirror();
+    });
+    for (std::uint32_t i = 0; i < n; ++i)  // rows are short: insertion sort, keys and histories
+      for (std::uint32_t k = begin[i] + 1; k < begin[i + 1]; ++k)
+        for (std::uint32_t m = k; m > begin[i] && neighbor[m - 1] > neighbor[m]; --m) {
+          std::swap(neighbor[m - 1], neighbor[m]);
+          std::swap(history[m - 1], history[m]);
+        }
+    row_begin_.swap(begin);
+    neighbor_.swap(neighbor);
+    history_.swap(history);
+  }
+
   /// Drops all pairs and histories (the element set changed).
   void clear() noexcept {
     row_begin_.clear();

@@ -27,6 +27,24 @@ class wall_list {
                   history_.data(), elements_.size());
   }
 
+  /// Renumbers the elements: element e becomes new_of_old[e]. The candidates keep their
+  /// histories and are put back in ascending order, so the next build carries them over.
+  void renumber(const std::vector<std::uint32_t>& new_of_old) {
+    std::vector<std::uint32_t> order(elements_.size());
+    for (std::uint32_t k = 0; k < order.size(); ++k) order[k] = k;
+    std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+      return new_of_old[elements_[a]] < new_of_old[elements_[b]];
+    });
+    std::vector<std::uint32_t> elements(order.size());
+    std::vector<History> history(order.size());
+    for (std::size_t k = 0; k < order.size(); ++k) {
+      elements[k] = new_of_old[elements_[order[k]]];
+      history[k] = history_[order[k]];
+    }
+    elements_.swap(elements);
+    history_.swap(history);
+  }
+
   std::size_t size() const noexcept { return elements_.size(); }
   /// The candidates whose elements lie in `elements` (a range of element indices).
   index_range within(index_range elements) const noexcept {

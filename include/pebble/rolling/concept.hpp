@@ -1,5 +1,6 @@
 #pragma once
 // What a rolling model must provide; check_rolling_model<T>() names each missing member.
+#include <pebble/core/history.hpp>
 #include <pebble/core/pair_coefficients.hpp>
 #include <pebble/rolling/geometry.hpp>
 
@@ -23,7 +24,7 @@ concept HasTorque = requires(const T model, const geometry& g, const pair_coeffi
 template <class T>
 concept RollingModel = std::semiregular<T> && requires {
   typename T::history_type;
-} && HasActiveFlag<T> &&(!T::active || HasTorque<T>)&&requires(const T model) {
+} && MirrorableHistory<typename T::history_type> && HasActiveFlag<T> &&(!T::active || HasTorque<T>)&&requires(const T model) {
   { T::name } -> std::convertible_to<std::string_view>;
   model.validate();
 };
@@ -35,6 +36,10 @@ constexpr bool check_rolling_model() {
   static_assert(
       requires { typename T::history_type; },
       "a rolling model must name its per-contact history_type (no_history if none)");
+  if constexpr (requires { typename T::history_type; })
+    static_assert(MirrorableHistory<typename T::history_type>,
+                  "a rolling model's history_type needs void mirror() noexcept: the history "
+                  "seen from the other body (re-sorting the bodies may swap a pair's sides)");
   static_assert(HasActiveFlag<T>,
                 "a rolling model needs static constexpr bool active (false compiles it away)");
   if constexpr (HasActiveFlag<T>)

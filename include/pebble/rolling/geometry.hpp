@@ -25,6 +25,8 @@ inline vec3 relative_rolling_velocity(const geometry& g) noexcept {
 }
 
 /// A model without per-contact state.
-struct no_history {};
+struct no_history {
+  void mirror() noexcept {}
+};
 
 }  // namespace pebble::rolling

@@ -191,6 +191,26 @@ struct clump_bodies {
     place_elements(body);
   }
 
+  /// Stores the bodies in a new order: body k is the old body old_of_new[k], its elements
+  /// together in their old order; element_old_of_new receives where each element came from.
+  void reorder(const std::vector<std::uint32_t>& old_of_new,
+               std::vector<std::uint32_t>& element_old_of_new) {
+    element_old_of_new.clear();
+    std::vector<std::uint32_t> begin{0};
+    for (std::uint32_t old : old_of_new) {
+      for (std::uint32_t e = element_begin[old]; e < element_begin[old + 1]; ++e)
+        element_old_of_new.push_back(e);
+      begin.push_back(static_cast<std::uint32_t>(element_old_of_new.size()));
+    }
+    state::reorder(old_of_new, position, velocity, angular_momentum, angular_velocity,
+                   orientation, inverse_mass, material, body_class);
+    reorder_loads(old_of_new, force, torque, previous);
+    state::reorder(element_old_of_new, element_position, element_radius);
+    element_begin.swap(begin);
+    for (std::uint32_t b = 0; b < size(); ++b)
+      for (std::uint32_t e = element_begin[b]; e < element_begin[b + 1]; ++e) element_body[e] = b;
+  }
+
   /// World positions of a body's elements from its centre and orientation.
   void place_elements(std::uint32_t b) noexcept {
     place_elements(b, position[b], traits::frame_of(orientation[b]),

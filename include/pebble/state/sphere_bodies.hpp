@@ -4,6 +4,7 @@
 #include <pebble/core/index_range.hpp>
 #include <pebble/core/inline.hpp>
 #include <pebble/core/vec3.hpp>
+#include <pebble/state/reorder.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -19,6 +20,14 @@ struct previous_loads {
 };
 template <>
 struct previous_loads<false> {};
+
+/// Re-stores the loads (and the previous ones, if kept) in the order old_of_new.
+template <bool Keep>
+void reorder_loads(const std::vector<std::uint32_t>& old_of_new, std::vector<vec3>& force,
+                   std::vector<vec3>& torque, previous_loads<Keep>& previous) {
+  reorder(old_of_new, force, torque);
+  if constexpr (Keep) reorder(old_of_new, previous.force, previous.torque);
+}
 
 /// A new body's loads start at zero.
 template <bool Keep>
@@ -73,6 +82,16 @@ struct sphere_bodies {
     inverse_mass.push_back(1 / mass);
     inverse_inertia.push_back(1 / inertia);
     material.push_back(mat);
+  }
+
+  /// Stores the bodies in a new order: body k is the old body old_of_new[k]. A sphere is its
+  /// element, so the elements move the same way.
+  void reorder(const std::vector<std::uint32_t>& old_of_new,
+               std::vector<std::uint32_t>& element_old_of_new) {
+    state::reorder(old_of_new, position, velocity, angular_velocity, radius, inverse_mass,
+                   inverse_inertia, material);
+    reorder_loads(old_of_new, force, torque, previous);
+    element_old_of_new = old_of_new;
   }
 
   // Element view used by the neighbour search and the contact loops.

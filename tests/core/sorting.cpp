@@ -1,0 +1,167 @@
+// Spatial sorting of the bodies: re-storing them changes no particle's motion (the runs with
+// and without sorting agree up to the order of floating-point additions, contact histories
+// included), the storage after a sort is in slabs across the longest axis, and everything that
+// names a particle (accessors, contact views, error messages, new particles) names it by the
+// index add() returned.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <support/errors.hpp>
+#include <support/packed_box.hpp>
+#include <support/scenes.hpp>
+#include <utility>
+
+namespace {
+
+using namespace pebble;
+
+template <class Shape>
+using config = test::bundle<contact::hertz_mindlin, rolling::constant_torque,
+                            integrate::velocity_verlet, false, Shape>;
+
+/// 12 x 3 x 5 bodies added layer by layer: the box is longest in x, so a sort stores them in
+/// slabs across x, far from the order they were added in.
+template <class Shape>
+simulation<config<Shape>> wide_box(const test::glass_and_wall& m, std::uint64_t sort_interval) {
+  auto sim = test::packed_box<config<Shape>>(m, {12, 3, 5});
+  sim.sort_interval(sort_interval);
+  return sim;
+}
+
+template <class Sim>
+std::size_t moved_slots(const Sim& sim) {
+  std::size_t moved = 0;
+  for (std::uint32_t i = 0; i < sim.size(); ++i) moved += sim.slot_of(i) != i;
+  return moved;
+}
+
+template <class Sim>
+std::set<std::pair<std::uint32_t, std::uint32_t>> touching(const Sim& sim) {
+  std::set<std::pair<std::uint32_t, std::uint32_t>> out;
+  sim.for_each_contact([&](const contact_view& c) {  // a pair's sides follow the storage order
+    out.emplace(std::min(c.body_i, c.body_j), std::max(c.body_i, c.body_j));
+  });
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE_TEMPLATE("sorting the bodies changes no particle's motion", Shape, shape::sphere,
+                   shape::axisymmetric_clump, shape::clump) {
+  // Spheres are compared from the start, when 600 contacts press the lattice apart; clumps,
+  // whose lattice is looser, once they have fallen into a heap of some 200 contacts. The copy
+  // is sorted at its next list build, with every one of those contacts live, and every 20 steps
+  // after that.
+  const test::glass_and_wall m;
+  auto kept = wide_box<Shape>(m, 0);
+  const int settling = std::is_same_v<Shape, shape::sphere> ? 0 : 20000;
+  for (int k = 0; k < settling; ++k) kept.step();
+  kept.update_loads();
+  REQUIRE(touching(kept).size() > 100);
+  auto sorted = kept;
+  sorted.sort_interval(20);
+  const std::uint64_t builds = kept.list_builds();
+  for (int k = 0; k < 400; ++k) {
+    kept.step();
+    sorted.step();
+  }
+  REQUIRE(kept.list_builds() > builds + 5);  // the sort runs at builds: several, with contacts
+  CHECK(sorted.list_builds() == kept.list_builds());
+  CHECK(moved_slots(kept) == 0);
+  CHECK(moved_slots(sorted) > sorted.size() / 2);
+  // The same contacts, named by particle index.
+  CHECK(touching(sorted) == touching(kept));
+  // Bounds as for threads (tests/core/threads.cpp): round-off only. A contact history lost or
+  // not mirrored in a sort changes the tangential forces at once, by far more.
+  double worst_position = 0, worst_velocity = 0, worst_spin = 0;
+  for (std::uint32_t i = 0; i < kept.size(); ++i) {
+    worst_position = std::max(worst_position, (sorted.position(i) - kept.position(i)).norm());
+    worst_velocity = std::max(worst_velocity, (sorted.velocity(i) - kept.velocity(i)).norm());
+    worst_spin =
+        std::max(worst_spin, (sorted.angular_velocity(i) - kept.angular_velocity(i)).norm());
+  }
+  MESSAGE(Shape::name, ": ", touching(kept).size(), " touching pairs; largest differences ",
+          worst_position, " m, ", worst_velocity, " m/s, ", worst_spin, " rad/s");
+  CHECK(worst_position <= 1e-9 * 0.004);
+  CHECK(worst_velocity <= 1e-9);
+  CHECK(worst_spin <= 1e-6);
+}
+
+TEST_CASE("after a sort the bodies are stored in slabs across the longest axis") {
+  const test::glass_and_wall m;
+  auto sim = wide_box<shape::sphere>(m, 1000);
+  sim.update_loads();  // the first build sorts
+  const auto& stored = sim.bodies();
+  double lowest = INFINITY, largest_radius = 0;
+  for (std::uint32_t s = 0; s < stored.size(); ++s) {
+    lowest = std::min(lowest, stored.position[s].x());
+    largest_radius = std::max(largest_radius, stored.radius[s]);
+  }
+  const double cell = 2 * largest_radius + sim.skin();  // the neighbour grid's cell
+  int slab = 0;
+  bool ordered = true;
+  for (std::uint32_t s = 0; s < stored.size(); ++s) {
+    const int here = static_cast<int>((stored.position[s].x() - lowest) / cell);
+    ordered = ordered && here >= slab;
+    slab = here;
+    ordered = ordered && sim.particle_at(s) < sim.size() && sim.slot_of(sim.particle_at(s)) == s;
+  }
+  CHECK(ordered);
+  CHECK(slab >= 5);  // 12 lattice columns of 7.6 mm in cells of 9.6 mm
+}
+
+TEST_CASE("particles keep their index through sorts: accessors, new particles, errors") {
+  const test::glass_and_wall m;
+  auto sim = wide_box<shape::sphere>(m, 1);
+  sim.update_loads();
+  const std::uint32_t moved = [&] {
+    for (std::uint32_t i = 0; i < sim.size(); ++i)
+      if (sim.slot_of(i) != i) return i;
+    return 0u;
+  }();
+  REQUIRE(sim.slot_of(moved) != moved);
+  CHECK(sim.bodies().position[sim.slot_of(moved)] == sim.position(moved));
+  SUBCASE("a particle added after a sort takes the next index") {
+    const auto n = static_cast<std::uint32_t>(sim.size());
+    const vec3 x(0.05, 0.01, 0.08);
+    CHECK(sim.add(shape::sphere{0.003}, m.glass, x) == n);
+    CHECK(sim.position(n) == x);
+    sim.step();  // sorts again with the newcomer
+    CHECK(sim.radius(n) == 0.003);
+    CHECK(sim.position(n).z() < x.z());
+  }
+  SUBCASE("a non-finite particle is named by its index") {
+    // Apart, added against the sort's order: particle i is stored at slot 9 - i.
+    simulation<config<shape::sphere>> line(m.mats);
+    for (int i = 0; i < 10; ++i) line.add(shape::sphere{0.004}, m.glass, {0.1 * (9 - i), 0, 0.1});
+    line.sort_interval(1);
+    line.time_step(1e-5);
+    line.step();
+    REQUIRE(line.slot_of(3) == 6);
+    line.set_velocity(3, {0, 0, 1e308});
+    line.on_warning([](const std::string&) {});
+    line.time_step(1e3);
+    CHECK(test::contains(test::message_of<simulation_error>([&] { line.step(); }),
+                         "the state of particle #3 became non-finite"));
+  }
+  SUBCASE("a runaway overlap names the same particles with and without sorting") {
+    auto kept = wide_box<shape::sphere>(m, 0);
+    const auto failing = [&](auto& s) {
+      s.set_velocity(moved, {0, 0, -200});
+      return test::message_of<simulation_error>([&] { s.run(200 * s.time_step()); });
+    };
+    // The overlap's last digit may differ (the sums ran in another order); the names may not.
+    const auto names = [](const std::string& message) { return message.substr(0, message.find(" by ")); };
+    const std::string message = failing(kept);
+    CHECK(test::contains(message, "particle #" + std::to_string(moved)));
+    CHECK(names(failing(sim)) == names(message));
+  }
+  SUBCASE("slots outside the store are refused") {
+    CHECK(test::contains(test::message_of([&] { (void)sim.particle_at(180); }),
+                         "particle_at: slot 180 is outside the allowed range [0, 180)"));
+    CHECK(test::contains(test::message_of([&] { (void)sim.slot_of(180); }),
+                         "particle index 180 is outside the allowed range [0, 180)"));
+  }
+}
