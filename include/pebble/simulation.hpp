@@ -12,6 +12,7 @@
 #include <pebble/core/time_step.hpp>
 #include <pebble/detail/config_check.hpp>
 #include <pebble/detail/contact_kernel.hpp>
+#include <pebble/detail/particle_numbering.hpp>
 #include <pebble/detail/thread_team.hpp>
 #include <pebble/detail/wall_store.hpp>
 #include <pebble/neighbor/cell_grid.hpp>
@@ -132,9 +133,9 @@ class simulation {
     const auto& ex = bodies_.element_positions();
     const auto& er = bodies_.element_radii();
     for (std::uint32_t e = 0; e < ex.size(); ++e)
-      check_not_behind(detail::concat("add_wall: particle #", particle_in_slot_[bodies_.body_of(e)]),
-                       ex[e], er[e],
-                       wall, set.walls.size());
+      check_not_behind(
+          detail::concat("add_wall: particle #", numbering_.particle_at(bodies_.body_of(e))), ex[e],
+          er[e], wall, set.walls.size());
     set.walls.push_back(wall);
     set.material.push_back(mat.index);
     set.force.push_back(vec3::Zero());
@@ -326,10 +327,9 @@ class simulation {
   /// The particle stored at `slot` of bodies().
   std::uint32_t particle_at(std::uint32_t slot) const {
     if (slot >= bodies_.size())
-      throw invalid_parameter(detail::concat("particle_at: slot ", slot,
-                                             " is outside the allowed range [0, ", bodies_.size(),
-                                             ")"));
-    return particle_in_slot_[slot];
+      throw invalid_parameter(detail::concat(
+          "particle_at: slot ", slot, " is outside the allowed range [0, ", bodies_.size(), ")"));
+    return numbering_.particle_at(slot);
   }
 
   void set_position(std::uint32_t i, const vec3& x) {
@@ -393,8 +393,8 @@ class simulation {
   void for_each_contact(F&& f) const {
     visit_touching([&](const contact::geometry& g, const pair_coefficients&, const history_type&,
                        std::uint32_t i, std::uint32_t j) {
-      f(contact_view{particle_in_slot_[i], j == contact_view::wall ? j : particle_in_slot_[j],
-                     g.overlap});
+      f(contact_view{numbering_.particle_at(i),
+                     j == contact_view::wall ? j : numbering_.particle_at(j), g.overlap});
     });
   }
 
@@ -449,8 +449,8 @@ class simulation {
         if constexpr (keeps_previous_loads) predict(after);
       } else {
         s.for_bodies([&](index_range r, unsigned t) {
-          s.shares_[t].report = s.bodies_.advance(before, drift_time, after, s.gravity_,
-                                                    s.reference_positions_, r);
+          s.shares_[t].report =
+              s.bodies_.advance(before, drift_time, after, s.gravity_, s.reference_positions_, r);
         });
         s.moved_ = {};
         for (const work_share& share : s.shares_) s.moved_.merge(share.report);
@@ -473,7 +473,7 @@ class simulation {
     if (i >= bodies_.size())
       throw invalid_parameter(detail::concat(
           "particle index ", i, " is outside the allowed range [0, ", bodies_.size(), ")"));
-    return slot_of_particle_[i];
+    return numbering_.slot_of(i);
   }
 
   void require_bodies(const char* what) const {
@@ -527,10 +527,7 @@ class simulation {
   std::uint32_t body_added(material_id mat) {
     particle_materials_[mat.index] = true;
     scene_changed();
-    const auto added = static_cast<std::uint32_t>(bodies_.size() - 1);  // its slot and its index
-    slot_of_particle_.push_back(added);
-    particle_in_slot_.push_back(added);
-    return added;
+    return numbering_.add();
   }
 
   /// A particle material needs pairs with itself, the other particles' and the walls'
@@ -658,9 +655,7 @@ class simulation {
     walls_.for_each_set([&](auto& set) {
       for (auto& candidates : set.candidates) candidates.renumber(new_of_old);
     });
-    state::reorder(old_of_new, particle_in_slot_);
-    for (std::uint32_t slot = 0; slot < particle_in_slot_.size(); ++slot)
-      slot_of_particle_[particle_in_slot_[slot]] = slot;
+    numbering_.reorder(old_of_new);
     for (work_share& share : shares_) share.contact_seconds = 0;  // timed in the old order
     sorted_once_ = true;
     steps_at_sort_ = steps_;
@@ -685,7 +680,7 @@ class simulation {
   /// keep the spills few.
   struct alignas(64) work_share {  // a cache line of its own: each thread writes its share
     index_range bodies, elements;
-    double contact_seconds = 0;  ///< time in the contact pass since the last split
+    double contact_seconds = 0;        ///< time in the contact pass since the last split
     std::vector<spilled_load> spills;  ///< capacity: the share's candidates on later bodies
     overlap_violation pair_violation, wall_violation;
     typename bodies_type::advance_report report;
@@ -820,10 +815,10 @@ class simulation {
                  &w = bodies_.angular_velocity[b];
       if (is_finite(x) && is_finite(v) && is_finite(w)) continue;
       throw simulation_error(detail::concat(
-          "the state of particle #", particle_in_slot_[b], " became non-finite at step ", steps_ + 1, " (t = ", time_,
-          " s): position (", x.x(), ", ", x.y(), ", ", x.z(), "), velocity (", v.x(), ", ", v.y(),
-          ", ", v.z(), "), angular velocity (", w.x(), ", ", w.y(), ", ", w.z(),
-          "); the time step is probably too large for the contact stiffness"));
+          "the state of particle #", numbering_.particle_at(b), " became non-finite at step ",
+          steps_ + 1, " (t = ", time_, " s): position (", x.x(), ", ", x.y(), ", ", x.z(),
+          "), velocity (", v.x(), ", ", v.y(), ", ", v.z(), "), angular velocity (", w.x(), ", ",
+          w.y(), ", ", w.z(), "); the time step is probably too large for the contact stiffness"));
     }
     throw simulation_error("non-finite state without a non-finite particle");  // unreachable
   }
@@ -885,14 +880,16 @@ class simulation {
   void evaluate_contacts(unsigned t) {
     work_share& share = shares_[t];
     const bool timed = threads() > 1;  // the times only steer the split between threads
-    const auto start = timed ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point{};
+    const auto start =
+        timed ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point{};
     state::zero_loads(bodies_.force.data(), bodies_.torque.data(), share.bodies);
     share.spills.clear();
     share.pair_violation = share.wall_violation = {};
     const load_target out{bodies_.force.data(), bodies_.torque.data(), share.bodies.last,
                           &share.spills};
-    const index_range rows{share.elements.first, std::min(share.elements.last,
-                                                          static_cast<std::uint32_t>(pair_list_.rows()))};
+    const index_range rows{
+        share.elements.first,
+        std::min(share.elements.last, static_cast<std::uint32_t>(pair_list_.rows()))};
     evaluate_pairs(rows, out, share.pair_violation, t);
     walls_.for_each_set([&](auto& set) { evaluate_walls(set, out, share, t); });
     if (timed)
@@ -913,12 +910,14 @@ class simulation {
   }
 
   [[noreturn]] void report_overlap(const overlap_violation& violation) const {
-    const std::string other = violation.j == contact_view::wall
-                                  ? std::string("a wall")
-                                  : detail::concat("particle #", particle_in_slot_[violation.j]);
+    const std::string other =
+        violation.j == contact_view::wall
+            ? std::string("a wall")
+            : detail::concat("particle #", numbering_.particle_at(violation.j));
     throw simulation_error(detail::concat(
-        "runaway overlap at step ", steps_ + 1, " (t = ", time_, " s): particle #", particle_in_slot_[violation.i],
-        " overlaps ", other, " by ", violation.overlap, " m, above the limit ", violation.limit,
+        "runaway overlap at step ", steps_ + 1, " (t = ", time_, " s): particle #",
+        numbering_.particle_at(violation.i), " overlaps ", other, " by ", violation.overlap,
+        " m, above the limit ", violation.limit,
         " m (overlap_limit times the smaller radius); the time step is too large or the "
         "contact too soft for the load"));
   }
@@ -980,8 +979,8 @@ class simulation {
         out.subtract(bj, loads.force_on_i, taken_from_j);
         if constexpr (has_energy_ledger)
           ledger_.record(lane, {bi, bj, centre_i + arm_i, n, vec3::Zero(), loads.law.normal,
-                          loads.law.normal_elastic, loads.law.tangential, loads.rolling.on_i,
-                          loads.rolling.on_j});
+                                loads.law.normal_elastic, loads.law.tangential, loads.rolling.on_i,
+                                loads.rolling.on_j});
       }
       out.force[bi] += force_i;
       out.torque[bi] += torque_i;
@@ -1053,8 +1052,8 @@ class simulation {
         wall_force -= loads.force_on_i;
         if constexpr (has_energy_ledger)
           ledger_.record(lane, {b, detail::contact_record::wall, point, n, wall_velocity,
-                          loads.law.normal, loads.law.normal_elastic, loads.law.tangential,
-                          loads.rolling.on_i, loads.rolling.on_j});
+                                loads.law.normal, loads.law.normal_elastic, loads.law.tangential,
+                                loads.rolling.on_i, loads.rolling.on_j});
       }
       set.thread_force[lane * set.walls.size() + w] = wall_force;
     }
@@ -1106,8 +1105,8 @@ class simulation {
   [[no_unique_address]] wall_store walls_;
   [[no_unique_address]] detail::ledger_recorder<has_energy_ledger> ledger_;
   std::vector<vec3> reference_positions_;  // element positions at the last list build
-  // Spatial sorting: where each particle is stored and which particle each slot holds.
-  std::vector<std::uint32_t> slot_of_particle_, particle_in_slot_;
+  // Spatial sorting: where each particle is stored, and when the bodies were last sorted.
+  detail::particle_numbering numbering_;
   neighbor::cell_grid sort_grid_;
   std::uint64_t sort_interval_ = 1000;
   std::uint64_t steps_at_sort_ = 0;

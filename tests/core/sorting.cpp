@@ -153,7 +153,9 @@ TEST_CASE("particles keep their index through sorts: accessors, new particles, e
       return test::message_of<simulation_error>([&] { s.run(200 * s.time_step()); });
     };
     // The overlap's last digit may differ (the sums ran in another order); the names may not.
-    const auto names = [](const std::string& message) { return message.substr(0, message.find(" by ")); };
+    const auto names = [](const std::string& message) {
+      return message.substr(0, message.find(" by "));
+    };
     const std::string message = failing(kept);
     CHECK(test::contains(message, "particle #" + std::to_string(moved)));
     CHECK(names(failing(sim)) == names(message));

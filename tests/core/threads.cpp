@@ -17,8 +17,8 @@ namespace {
 using namespace pebble;
 
 template <class Shape, class Integrator = integrate::velocity_verlet, bool Ledger = false>
-using config = test::bundle<contact::hertz_mindlin, rolling::constant_torque, Integrator, Ledger,
-                            Shape>;
+using config =
+    test::bundle<contact::hertz_mindlin, rolling::constant_torque, Integrator, Ledger, Shape>;
 
 template <class Sim>
 double largest_force(const Sim& sim) {

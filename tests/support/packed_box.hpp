@@ -4,6 +4,7 @@
 #include <pebble/pebble.hpp>
 
 #include <Eigen/Geometry>
+
 #include <array>
 #include <random>
 #include <support/scenes.hpp>
@@ -55,8 +56,8 @@ simulation<Cfg> packed_box(const glass_and_wall& m, std::array<int, 3> cells = {
   for (int k = 0; k < cells[2]; ++k)
     for (int j = 0; j < cells[1]; ++j)
       for (int i = 0; i < cells[0]; ++i) {
-        const vec3 x = vec3(i + 0.5, j + 0.5, k + 0.5) * spacing +
-                       vec3(jitter(rng), jitter(rng), jitter(rng));
+        const vec3 x =
+            vec3(i + 0.5, j + 0.5, k + 0.5) * spacing + vec3(jitter(rng), jitter(rng), jitter(rng));
         const vec3 v(0.1 * jitter(rng) / 1e-4, 0, -0.2);
         if constexpr (std::is_same_v<Shape, shape::sphere>)
           sim.add(s, m.glass, x, v, vec3(0, 30, 0));
@@ -66,8 +67,7 @@ simulation<Cfg> packed_box(const glass_and_wall& m, std::array<int, 3> cells = {
   sim.add_wall(wall::plane{vec3::Zero(), vec3::UnitZ()}, m.steel);
   for (int axis = 0; axis < 2; ++axis) {
     sim.add_wall(wall::plane{vec3::Zero(), vec3::Unit(axis)}, m.steel);
-    sim.add_wall(wall::plane{cells[axis] * spacing * vec3::Unit(axis), -vec3::Unit(axis)},
-                 m.steel);
+    sim.add_wall(wall::plane{cells[axis] * spacing * vec3::Unit(axis), -vec3::Unit(axis)}, m.steel);
   }
   sim.gravity({0, 0, -9.81});
   sim.time_step(0.1 * sim.rayleigh_time_step());

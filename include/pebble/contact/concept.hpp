@@ -34,8 +34,7 @@ concept HasEnergies = HasHistoryType<T> &&
 template <class T>
 concept ContactLaw = std::semiregular<T> && HasHistoryType<T> &&
     std::semiregular<typename T::history_type> && MirrorableHistory<typename T::history_type> &&
-    HasEvaluate<T> && HasEnergies<T> &&
-    requires(const T law) {
+    HasEvaluate<T> && HasEnergies<T> && requires(const T law) {
   { T::name } -> std::convertible_to<std::string_view>;
   law.validate();
 };

@@ -8,7 +8,8 @@ namespace pebble {
 /// without a direction does nothing.
 template <class H>
 concept MirrorableHistory = requires(H h) {
-  { h.mirror() } noexcept;
+  { h.mirror() }
+  noexcept;
 };
 
 }  // namespace pebble

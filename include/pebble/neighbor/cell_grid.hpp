@@ -29,7 +29,8 @@ class cell_grid {
     }
     if (n == 0) lo = hi = vec3::Zero();
     origin_ = lo;
-    rank_ = {0, 1, 2};  // spatial axis of each rank, fastest first: by extent, ties in x, y, z order
+    rank_ = {0, 1,
+             2};  // spatial axis of each rank, fastest first: by extent, ties in x, y, z order
     std::stable_sort(rank_.begin(), rank_.end(),
                      [&](int a, int b) { return hi[a] - lo[a] < hi[b] - lo[b]; });
     cell_ = min_cell_size;
@@ -83,8 +84,8 @@ class cell_grid {
   std::array<int, 3> coordinates(const vec3& p) const noexcept {
     std::array<int, 3> c;
     for (int k = 0; k < 3; ++k)
-      c[k] = std::clamp(static_cast<int>((p[rank_[k]] - origin_[rank_[k]]) / cell_), 0,
-                        dims_[k] - 1);
+      c[k] =
+          std::clamp(static_cast<int>((p[rank_[k]] - origin_[rank_[k]]) / cell_), 0, dims_[k] - 1);
     return c;
   }
   std::size_t linear(const std::array<int, 3>& c) const noexcept {

@@ -64,7 +64,8 @@ class verlet_list {
     for (std::uint32_t i = 0; i < n; ++i) row_begin_[i + 1] += row_begin_[i];
     neighbor_.resize(row_begin_[n]);
     history_.resize(row_begin_[n]);
-    const std::uint32_t old_rows = old_begin_.empty() ? 0 : static_cast<std::uint32_t>(old_begin_.size() - 1);
+    const std::uint32_t old_rows =
+        old_begin_.empty() ? 0 : static_cast<std::uint32_t>(old_begin_.size() - 1);
     auto place = [&](unsigned part) {
       const index_range rows = share_of(n, parts, part);
       std::copy(found_[part].begin(), found_[part].end(),

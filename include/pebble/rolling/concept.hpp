@@ -24,7 +24,8 @@ concept HasTorque = requires(const T model, const geometry& g, const pair_coeffi
 template <class T>
 concept RollingModel = std::semiregular<T> && requires {
   typename T::history_type;
-} && MirrorableHistory<typename T::history_type> && HasActiveFlag<T> &&(!T::active || HasTorque<T>)&&requires(const T model) {
+} && MirrorableHistory<typename T::history_type> && HasActiveFlag<T> &&
+    (!T::active || HasTorque<T>)&&requires(const T model) {
   { T::name } -> std::convertible_to<std::string_view>;
   model.validate();
 };

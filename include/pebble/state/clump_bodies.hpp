@@ -202,8 +202,8 @@ struct clump_bodies {
         element_old_of_new.push_back(e);
       begin.push_back(static_cast<std::uint32_t>(element_old_of_new.size()));
     }
-    state::reorder(old_of_new, position, velocity, angular_momentum, angular_velocity,
-                   orientation, inverse_mass, material, body_class);
+    state::reorder(old_of_new, position, velocity, angular_momentum, angular_velocity, orientation,
+                   inverse_mass, material, body_class);
     reorder_loads(old_of_new, force, torque, previous);
     state::reorder(element_old_of_new, element_position, element_radius);
     element_begin.swap(begin);
@@ -285,8 +285,7 @@ struct clump_bodies {
   /// kick(before), drift(drift_time), kick(after) in one pass, placing the elements and
   /// measuring their displacement from the neighbour list's reference positions.
   PEBBLE_HOT advance_report advance(double before, double drift_time, double after,
-                                    const vec3& gravity,
-                                    const std::vector<vec3>& reference,
+                                    const vec3& gravity, const std::vector<vec3>& reference,
                                     index_range r) noexcept {
     // First the turning at the half-step angular momentum, several bodies at a time where the
     // scheme can interleave them, then everything else.

@@ -161,8 +161,7 @@ struct sphere_bodies {
   /// kick(before), drift(drift), kick(after) in one pass over the arrays, measuring the
   /// displacement from the neighbour list's reference positions on the way.
   PEBBLE_HOT advance_report advance(double before, double drift_time, double after,
-                                    const vec3& gravity,
-                                    const std::vector<vec3>& reference,
+                                    const vec3& gravity, const std::vector<vec3>& reference,
                                     index_range r) noexcept {
     double largest = 0, checksum = 0;
     const double spin_time = before + after;  // a sphere's orientation is not tracked
