@@ -29,8 +29,8 @@ class cell_grid {
     }
     if (n == 0) lo = hi = vec3::Zero();
     origin_ = lo;
-    rank_ = {0, 1,
-             2};  // spatial axis of each rank, fastest first: by extent, ties in x, y, z order
+    // The spatial axis of each rank, fastest first: by extent, ties in x, y, z order.
+    rank_ = {0, 1, 2};
     std::stable_sort(rank_.begin(), rank_.end(),
                      [&](int a, int b) { return hi[a] - lo[a] < hi[b] - lo[b]; });
     cell_ = min_cell_size;
