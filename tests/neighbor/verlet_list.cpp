@@ -89,28 +89,46 @@ TEST_CASE("an outlying particle does not break the search (the grid coarsens ins
   CHECK(listed(list) == brute_force(x, r, 0.001));
 }
 
-TEST_CASE("histories of pairs present before and after a rebuild are carried over") {
+namespace {
+
+constexpr double tagged_skin = 0.0008;
+
+int tag(std::uint32_t i, std::uint32_t j) {
+  return static_cast<int>(i * 7919 + j);
+}
+
+/// A polydisperse packing and its Verlet list, every pair's history tagged with tag(i, j).
+struct tagged_packing {
   std::vector<vec3> x;
   std::vector<double> r;
-  random_packing(1500, 5, 5, x, r);
   neighbor::verlet_list<counted_history> list;
-  const double skin = 0.0008;
-  list.build(x, r, skin, [](std::uint32_t, std::uint32_t) { return true; });
-  // Tag every pair with a value derived from its indices.
-  for (std::uint32_t i = 0; i < list.rows(); ++i)
-    for (std::uint32_t s = list.row_begin(i); s < list.row_end(i); ++s)
-      list.history(s).value = static_cast<int>(i * 7919 + list.neighbor(s));
+
+  explicit tagged_packing(unsigned seed) {
+    random_packing(1500, 5, seed, x, r);
+    list.build(x, r, tagged_skin, any_pair);
+    for (std::uint32_t i = 0; i < list.rows(); ++i)
+      for (std::uint32_t s = list.row_begin(i); s < list.row_end(i); ++s)
+        list.history(s).value = tag(i, list.neighbor(s));
+  }
+  static bool any_pair(std::uint32_t, std::uint32_t) { return true; }
+};
+
+}  // namespace
+
+TEST_CASE("histories of pairs present before and after a rebuild are carried over") {
+  tagged_packing packing(5);
+  auto& [x, r, list] = packing;
   const pair_set before = listed(list);
   std::mt19937 rng(9);
   std::normal_distribution<double> jitter(0, 0.0003);
   for (vec3& p : x) p += vec3(jitter(rng), jitter(rng), jitter(rng));
-  list.build(x, r, skin, [](std::uint32_t, std::uint32_t) { return true; });
+  list.build(x, r, tagged_skin, tagged_packing::any_pair);
   std::size_t kept = 0, fresh = 0;
   for (std::uint32_t i = 0; i < list.rows(); ++i)
     for (std::uint32_t s = list.row_begin(i); s < list.row_end(i); ++s) {
       const std::uint32_t j = list.neighbor(s);
       if (before.count({i, j})) {
-        CHECK(list.history(s).value == static_cast<int>(i * 7919 + j));
+        CHECK(list.history(s).value == tag(i, j));
         ++kept;
       } else {
         CHECK(list.history(s).value == 0);
@@ -132,6 +150,13 @@ std::vector<std::uint32_t> shuffled(std::size_t n, unsigned seed) {
   return p;
 }
 
+/// The inverse permutation: old_of_new[new_of_old[e]] = e.
+std::vector<std::uint32_t> inverted(const std::vector<std::uint32_t>& new_of_old) {
+  std::vector<std::uint32_t> old_of_new(new_of_old.size());
+  for (std::uint32_t e = 0; e < new_of_old.size(); ++e) old_of_new[new_of_old[e]] = e;
+  return old_of_new;
+}
+
 /// The points renumbered: out[new_of_old[e]] = x[e].
 template <class T>
 std::vector<T> renumbered(const std::vector<T>& x, const std::vector<std::uint32_t>& new_of_old) {
@@ -143,17 +168,8 @@ std::vector<T> renumbered(const std::vector<T>& x, const std::vector<std::uint32
 }  // namespace
 
 TEST_CASE("renumbering the elements keeps every pair's history for the next build") {
-  std::vector<vec3> x;
-  std::vector<double> r;
-  random_packing(1500, 5, 7, x, r);
-  neighbor::verlet_list<counted_history> list;
-  const double skin = 0.0008;
-  const auto any = [](std::uint32_t, std::uint32_t) { return true; };
-  list.build(x, r, skin, any);
-  const auto tag = [](std::uint32_t i, std::uint32_t j) { return static_cast<int>(i * 7919 + j); };
-  for (std::uint32_t i = 0; i < list.rows(); ++i)
-    for (std::uint32_t s = list.row_begin(i); s < list.row_end(i); ++s)
-      list.history(s).value = tag(i, list.neighbor(s));
+  tagged_packing packing(7);
+  auto& [x, r, list] = packing;
   const pair_set before = listed(list);
   // Three elements more than the list knows (added since its build), which it must accept.
   for (int k = 0; k < 3; ++k) {
@@ -161,10 +177,10 @@ TEST_CASE("renumbering the elements keeps every pair's history for the next buil
     r.push_back(0.001);
   }
   const std::vector<std::uint32_t> new_of_old = shuffled(x.size(), 12);
-  std::vector<std::uint32_t> old_of_new(x.size());
-  for (std::uint32_t e = 0; e < x.size(); ++e) old_of_new[new_of_old[e]] = e;
+  const std::vector<std::uint32_t> old_of_new = inverted(new_of_old);
   list.renumber(new_of_old);
-  list.build(renumbered(x, new_of_old), renumbered(r, new_of_old), skin, any);
+  list.build(renumbered(x, new_of_old), renumbered(r, new_of_old), tagged_skin,
+             tagged_packing::any_pair);
   std::size_t kept = 0, swapped = 0;
   for (std::uint32_t i = 0; i < list.rows(); ++i)
     for (std::uint32_t s = list.row_begin(i); s < list.row_end(i); ++s) {
@@ -190,8 +206,7 @@ TEST_CASE("renumbering a wall's candidates keeps their histories") {
   for (std::size_t k = 0; k < list.size(); ++k)
     list.history(k).value = static_cast<int>(list.element(k)) + 1;
   const std::vector<std::uint32_t> new_of_old = shuffled(x.size(), 13);
-  std::vector<std::uint32_t> old_of_new(x.size());
-  for (std::uint32_t e = 0; e < x.size(); ++e) old_of_new[new_of_old[e]] = e;
+  const std::vector<std::uint32_t> old_of_new = inverted(new_of_old);
   const std::size_t candidates = list.size();
   list.renumber(new_of_old);
   list.build(floor, renumbered(x, new_of_old), renumbered(r, new_of_old), 0.001);
