@@ -9,6 +9,7 @@
 #include <cmath>
 #include <set>
 #include <support/errors.hpp>
+#include <support/ledger_run.hpp>
 #include <support/packed_box.hpp>
 #include <support/scenes.hpp>
 #include <utility>
@@ -17,9 +18,9 @@ namespace {
 
 using namespace pebble;
 
-template <class Shape>
-using config = test::bundle<contact::hertz_mindlin, rolling::constant_torque,
-                            integrate::velocity_verlet, false, Shape>;
+template <class Shape, class Integrator = integrate::velocity_verlet, bool Ledger = false>
+using config =
+    test::bundle<contact::hertz_mindlin, rolling::constant_torque, Integrator, Ledger, Shape>;
 
 /// 12 x 3 x 5 bodies added layer by layer: the box is longest in x, so a sort stores them in
 /// slabs across x, far from the order they were added in.
@@ -87,6 +88,24 @@ TEST_CASE_TEMPLATE("sorting the bodies changes no particle's motion", Shape, sha
   CHECK(worst_position <= 1e-9 * 0.004);
   CHECK(worst_velocity <= 1e-9);
   CHECK(worst_spin <= 1e-6);
+}
+
+TEST_CASE_TEMPLATE("the energy ledger balances across sorts", Integrator,
+                   integrate::velocity_verlet, integrate::symplectic_euler) {
+  // The ledger's contact records name bodies by slot; a sort between recording a contact and
+  // accounting its work would charge it to the wrong bodies' velocities.
+  const test::glass_and_wall m;
+  auto sim = test::packed_box<config<shape::clump, Integrator, true>>(m);
+  sim.sort_interval(1);
+  const std::uint64_t builds = sim.list_builds();
+  const test::ledger_run r = test::run_with_ledger(sim, 500);
+  REQUIRE(sim.list_builds() > builds + 5);  // a sort at every one of them
+  REQUIRE(r.contact_steps > 400);
+  // Seen 147 of 360: the 6 x 6 x 10 box is taller than wide, near the order of insertion.
+  REQUIRE(moved_slots(sim) > sim.size() / 4);
+  // The bounds of tests/laws/ledger.hpp.
+  CHECK(r.worst_imbalance <= 1e-12 * r.largest_work);
+  CHECK(r.least_damping >= -1e-12 * r.largest_work);
 }
 
 TEST_CASE("after a sort the bodies are stored in slabs across the longest axis") {
