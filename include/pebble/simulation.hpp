@@ -642,7 +642,9 @@ class simulation {
   /// Re-stores the bodies in the cell order of their centres (see sort_interval), renumbering
   /// the lists' pairs and candidates so that the build that follows keeps their histories.
   void sort_bodies() {
-    gather_pending_spills();  // spills name bodies by slot
+    // Spills name bodies by slot. Every step adds its own before it ends, so none are pending
+    // at a list build; should one be, it must land before the slots move.
+    gather_pending_spills();
     double largest = 0;
     for (double ri : bodies_.element_radii()) largest = std::max(largest, ri);
     sort_grid_.build(bodies_.position, 2 * largest + skin_);

@@ -61,33 +61,41 @@ TEST_CASE_TEMPLATE("sorting the bodies changes no particle's motion", Shape, sha
   for (int k = 0; k < settling; ++k) kept.step();
   kept.update_loads();
   REQUIRE(touching(kept).size() > 100);
-  auto sorted = kept;
+  // Sorted on one thread, and on two (whose shares are split again after every sort).
+  auto sorted = kept, sorted_on_two = kept;
   sorted.sort_interval(20);
+  sorted_on_two.sort_interval(20);
+  sorted_on_two.threads(2);
   const std::uint64_t builds = kept.list_builds();
   for (int k = 0; k < 400; ++k) {
     kept.step();
     sorted.step();
+    sorted_on_two.step();
   }
   REQUIRE(kept.list_builds() > builds + 5);  // the sort runs at builds: several, with contacts
-  CHECK(sorted.list_builds() == kept.list_builds());
   CHECK(moved_slots(kept) == 0);
-  CHECK(moved_slots(sorted) > sorted.size() / 2);
-  // The same contacts, named by particle index.
-  CHECK(touching(sorted) == touching(kept));
-  // Bounds as for threads (tests/core/threads.cpp): round-off only. A contact history lost or
-  // not mirrored in a sort changes the tangential forces at once, by far more.
-  double worst_position = 0, worst_velocity = 0, worst_spin = 0;
-  for (std::uint32_t i = 0; i < kept.size(); ++i) {
-    worst_position = std::max(worst_position, (sorted.position(i) - kept.position(i)).norm());
-    worst_velocity = std::max(worst_velocity, (sorted.velocity(i) - kept.velocity(i)).norm());
-    worst_spin =
-        std::max(worst_spin, (sorted.angular_velocity(i) - kept.angular_velocity(i)).norm());
+  for (const auto* run : {&sorted, &sorted_on_two}) {
+    CAPTURE(run->threads());
+    CHECK(run->list_builds() == kept.list_builds());
+    CHECK(moved_slots(*run) > run->size() / 2);
+    // The same contacts, named by particle index.
+    CHECK(touching(*run) == touching(kept));
+    // Bounds as for threads (tests/core/threads.cpp): round-off only. A contact history lost
+    // or not mirrored in a sort changes the tangential forces at once, by far more.
+    double worst_position = 0, worst_velocity = 0, worst_spin = 0;
+    for (std::uint32_t i = 0; i < kept.size(); ++i) {
+      worst_position = std::max(worst_position, (run->position(i) - kept.position(i)).norm());
+      worst_velocity = std::max(worst_velocity, (run->velocity(i) - kept.velocity(i)).norm());
+      worst_spin =
+          std::max(worst_spin, (run->angular_velocity(i) - kept.angular_velocity(i)).norm());
+    }
+    MESSAGE(Shape::name, ", ", run->threads(), " thread(s): ", touching(kept).size(),
+            " touching pairs; largest differences ", worst_position, " m, ", worst_velocity,
+            " m/s, ", worst_spin, " rad/s");
+    CHECK(worst_position <= 1e-9 * 0.004);
+    CHECK(worst_velocity <= 1e-9);
+    CHECK(worst_spin <= 1e-6);
   }
-  MESSAGE(Shape::name, ": ", touching(kept).size(), " touching pairs; largest differences ",
-          worst_position, " m, ", worst_velocity, " m/s, ", worst_spin, " rad/s");
-  CHECK(worst_position <= 1e-9 * 0.004);
-  CHECK(worst_velocity <= 1e-9);
-  CHECK(worst_spin <= 1e-6);
 }
 
 TEST_CASE_TEMPLATE("the energy ledger balances across sorts", Integrator,
