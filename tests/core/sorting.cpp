@@ -18,15 +18,12 @@ namespace {
 
 using namespace pebble;
 
-template <class Shape, class Integrator = integrate::velocity_verlet, bool Ledger = false>
-using config =
-    test::bundle<contact::hertz_mindlin, rolling::constant_torque, Integrator, Ledger, Shape>;
-
 /// 12 x 3 x 5 bodies added layer by layer: the box is longest in x, so a sort stores them in
 /// slabs across x, far from the order they were added in.
 template <class Shape>
-simulation<config<Shape>> wide_box(const test::glass_and_wall& m, std::uint64_t sort_interval) {
-  auto sim = test::packed_box<config<Shape>>(m, {12, 3, 5});
+simulation<test::packed_config<Shape>> wide_box(const test::glass_and_wall& m,
+                                                std::uint64_t sort_interval) {
+  auto sim = test::packed_box<test::packed_config<Shape>>(m, {12, 3, 5});
   sim.sort_interval(sort_interval);
   return sim;
 }
@@ -103,7 +100,7 @@ TEST_CASE_TEMPLATE("the energy ledger balances across sorts", Integrator,
   // The ledger's contact records name bodies by slot; a sort between recording a contact and
   // accounting its work would charge it to the wrong bodies' velocities.
   const test::glass_and_wall m;
-  auto sim = test::packed_box<config<shape::clump, Integrator, true>>(m);
+  auto sim = test::packed_box<test::packed_config<shape::clump, Integrator, true>>(m);
   sim.sort_interval(1);
   const std::uint64_t builds = sim.list_builds();
   const test::ledger_run r = test::run_with_ledger(sim, 500);
@@ -161,7 +158,7 @@ TEST_CASE("particles keep their index through sorts: accessors, new particles, e
   }
   SUBCASE("a non-finite particle is named by its index") {
     // Apart, added against the sort's order: particle i is stored at slot 9 - i.
-    simulation<config<shape::sphere>> line(m.mats);
+    simulation<test::packed_config<shape::sphere>> line(m.mats);
     for (int i = 0; i < 10; ++i) line.add(shape::sphere{0.004}, m.glass, {0.1 * (9 - i), 0, 0.1});
     line.sort_interval(1);
     line.time_step(1e-5);

@@ -16,10 +16,6 @@ namespace {
 
 using namespace pebble;
 
-template <class Shape, class Integrator = integrate::velocity_verlet, bool Ledger = false>
-using config =
-    test::bundle<contact::hertz_mindlin, rolling::constant_torque, Integrator, Ledger, Shape>;
-
 template <class Sim>
 double largest_force(const Sim& sim) {
   double f = 0;
@@ -72,17 +68,21 @@ TEST_CASE_TEMPLATE("threads take the steps one thread takes", Shape, shape::sphe
                    shape::axisymmetric_clump, shape::clump) {
   const test::glass_and_wall m;
   SUBCASE("velocity Verlet") {
-    check_threads_agree([&] { return test::packed_box<config<Shape>>(m); }, 300);
+    check_threads_agree([&] { return test::packed_box<test::packed_config<Shape>>(m); }, 300);
   }
   SUBCASE("symplectic Euler") {
     check_threads_agree(
-        [&] { return test::packed_box<config<Shape, integrate::symplectic_euler>>(m); }, 300);
+        [&] {
+          return test::packed_box<test::packed_config<Shape, integrate::symplectic_euler>>(m);
+        },
+        300);
   }
 }
 
 TEST_CASE("threads keep the energy ledger balanced") {
   const test::glass_and_wall m;
-  auto sim = test::packed_box<config<shape::clump, integrate::velocity_verlet, true>>(m);
+  auto sim =
+      test::packed_box<test::packed_config<shape::clump, integrate::velocity_verlet, true>>(m);
   sim.threads(2);
   const test::ledger_run r = test::run_with_ledger(sim, 500);
   REQUIRE(r.contact_steps > 400);  // the box is packed: contacts nearly every step
@@ -98,7 +98,7 @@ TEST_CASE("a runaway overlap names the same contact on any thread count") {
   // walls, and threads must report that pair too.
   const test::glass_and_wall m;
   auto failing = [&](unsigned threads) {
-    auto sim = test::packed_box<config<shape::sphere>>(m);
+    auto sim = test::packed_box<test::packed_config<shape::sphere>>(m);
     sim.threads(threads);
     const auto last = static_cast<std::uint32_t>(sim.size() - 1);
     sim.set_velocity(last, {0, 0, -200});
@@ -113,7 +113,7 @@ TEST_CASE("a runaway overlap names the same contact on any thread count") {
 
 TEST_CASE("thread counts outside [1, 256] are refused") {
   const test::glass_and_wall m;
-  auto sim = test::packed_box<config<shape::sphere>>(m);
+  auto sim = test::packed_box<test::packed_config<shape::sphere>>(m);
   for (unsigned bad : {0u, 257u}) {
     const std::string message = test::message_of([&] { sim.threads(bad); });
     CHECK(test::contains(message, "threads: " + std::to_string(bad)));

@@ -12,6 +12,12 @@
 
 namespace pebble::test {
 
+/// The bundle of the packed-box tests: friction and rolling resistance, so that every contact
+/// carries a history.
+template <class Shape, class Integrator = integrate::velocity_verlet, bool Ledger = false>
+using packed_config =
+    bundle<contact::hertz_mindlin, rolling::constant_torque, Integrator, Ledger, Shape>;
+
 template <class Shape>
 Shape body_shape() {
   if constexpr (std::is_same_v<Shape, shape::sphere>)
