@@ -19,6 +19,7 @@
 #include <pebble/neighbor/verlet_list.hpp>
 #include <pebble/observe/energy_ledger.hpp>
 #include <pebble/state/body_store.hpp>
+#include <pebble/state/reorder.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -27,6 +28,7 @@
 #include <functional>
 #include <iostream>
 #include <limits>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -613,7 +615,7 @@ class simulation {
       skin_ = r.empty() ? 1.0 : 0.2 * sum / static_cast<double>(r.size());
     }
     if (sort_interval_ > 0 && bodies_.size() > 0 &&
-        (!sorted_once_ || steps_ - steps_at_sort_ >= sort_interval_))
+        (!last_sort_ || steps_ - *last_sort_ >= sort_interval_))
       sort_bodies();
     pair_list_.build(
         x, r, skin_,
@@ -647,20 +649,19 @@ class simulation {
     gather_pending_spills();
     double largest = 0;
     for (double ri : bodies_.element_radii()) largest = std::max(largest, ri);
-    sort_grid_.build(bodies_.position, 2 * largest + skin_);
-    const std::vector<std::uint32_t>& old_of_new = sort_grid_.cell_order();
+    neighbor::cell_grid grid;  // rare: its buffers are not worth keeping between sorts
+    grid.build(bodies_.position, 2 * largest + skin_);
+    const std::vector<std::uint32_t>& old_of_new = grid.cell_order();
     std::vector<std::uint32_t> element_old_of_new;
     bodies_.reorder(old_of_new, element_old_of_new);
-    std::vector<std::uint32_t> new_of_old(element_old_of_new.size());
-    for (std::uint32_t e = 0; e < new_of_old.size(); ++e) new_of_old[element_old_of_new[e]] = e;
+    const std::vector<std::uint32_t> new_of_old = state::inverse(element_old_of_new);
     pair_list_.renumber(new_of_old);
     walls_.for_each_set([&](auto& set) {
       for (auto& candidates : set.candidates) candidates.renumber(new_of_old);
     });
     numbering_.reorder(old_of_new);
     for (work_share& share : shares_) share.contact_seconds = 0;  // timed in the old order
-    sorted_once_ = true;
-    steps_at_sort_ = steps_;
+    last_sort_ = steps_;
   }
 
   struct overlap_violation {
@@ -1109,10 +1110,8 @@ class simulation {
   std::vector<vec3> reference_positions_;  // element positions at the last list build
   // Spatial sorting: where each particle is stored, and when the bodies were last sorted.
   detail::particle_numbering numbering_;
-  neighbor::cell_grid sort_grid_;
   std::uint64_t sort_interval_ = 1000;
-  std::uint64_t steps_at_sort_ = 0;
-  bool sorted_once_ = false;
+  std::optional<std::uint64_t> last_sort_;  ///< the step of the last sort; none yet
   typename bodies_type::advance_report moved_;
   // Threads: the team (none for one thread) and what each thread owns.
   detail::team_handle team_;

@@ -3,6 +3,7 @@
 #include <pebble/neighbor/verlet_list.hpp>
 #include <pebble/neighbor/wall_list.hpp>
 #include <pebble/pebble.hpp>
+#include <pebble/state/reorder.hpp>
 
 #include <doctest/doctest.h>
 
@@ -150,13 +151,6 @@ std::vector<std::uint32_t> shuffled(std::size_t n, unsigned seed) {
   return p;
 }
 
-/// The inverse permutation: old_of_new[new_of_old[e]] = e.
-std::vector<std::uint32_t> inverted(const std::vector<std::uint32_t>& new_of_old) {
-  std::vector<std::uint32_t> old_of_new(new_of_old.size());
-  for (std::uint32_t e = 0; e < new_of_old.size(); ++e) old_of_new[new_of_old[e]] = e;
-  return old_of_new;
-}
-
 /// The points renumbered: out[new_of_old[e]] = x[e].
 template <class T>
 std::vector<T> renumbered(const std::vector<T>& x, const std::vector<std::uint32_t>& new_of_old) {
@@ -177,7 +171,7 @@ TEST_CASE("renumbering the elements keeps every pair's history for the next buil
     r.push_back(0.001);
   }
   const std::vector<std::uint32_t> new_of_old = shuffled(x.size(), 12);
-  const std::vector<std::uint32_t> old_of_new = inverted(new_of_old);
+  const std::vector<std::uint32_t> old_of_new = state::inverse(new_of_old);
   list.renumber(new_of_old);
   list.build(renumbered(x, new_of_old), renumbered(r, new_of_old), tagged_skin,
              tagged_packing::any_pair);
@@ -206,7 +200,7 @@ TEST_CASE("renumbering a wall's candidates keeps their histories") {
   for (std::size_t k = 0; k < list.size(); ++k)
     list.history(k).value = static_cast<int>(list.element(k)) + 1;
   const std::vector<std::uint32_t> new_of_old = shuffled(x.size(), 13);
-  const std::vector<std::uint32_t> old_of_new = inverted(new_of_old);
+  const std::vector<std::uint32_t> old_of_new = state::inverse(new_of_old);
   const std::size_t candidates = list.size();
   list.renumber(new_of_old);
   list.build(floor, renumbered(x, new_of_old), renumbered(r, new_of_old), 0.001);

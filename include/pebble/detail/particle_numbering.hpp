@@ -26,8 +26,7 @@ class particle_numbering {
   /// The bodies were re-stored so that slot k holds what slot old_of_new[k] held.
   void reorder(const std::vector<std::uint32_t>& old_of_new) {
     state::reorder(old_of_new, particle_in_slot_);
-    for (std::uint32_t slot = 0; slot < particle_in_slot_.size(); ++slot)
-      slot_of_particle_[particle_in_slot_[slot]] = slot;
+    slot_of_particle_ = state::inverse(particle_in_slot_);
   }
 
  private:

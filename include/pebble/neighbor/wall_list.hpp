@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <numeric>
 #include <vector>
 
 namespace pebble::neighbor {
@@ -31,7 +32,7 @@ class wall_list {
   /// histories and are put back in ascending order, so the next build carries them over.
   void renumber(const std::vector<std::uint32_t>& new_of_old) {
     std::vector<std::uint32_t> order(elements_.size());
-    for (std::uint32_t k = 0; k < order.size(); ++k) order[k] = k;
+    std::iota(order.begin(), order.end(), 0u);
     std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
       return new_of_old[elements_[a]] < new_of_old[elements_[b]];
     });

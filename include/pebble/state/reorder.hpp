@@ -1,5 +1,6 @@
 #pragma once
-// Re-storing per-body arrays in a new order (the spatial sort of the bodies).
+// Re-storing per-body arrays in a new order (the spatial sort of the bodies), and the
+// permutations that describe it.
 #include <cstdint>
 #include <type_traits>
 #include <vector>
@@ -16,6 +17,13 @@ void reorder(const std::vector<std::uint32_t>& old_of_new, std::vector<T>&... ar
     v.swap(out);
   };
   (one(arrays), ...);
+}
+
+/// The inverse of a permutation: inverse(p)[p[k]] = k (new_of_old from old_of_new, or back).
+inline std::vector<std::uint32_t> inverse(const std::vector<std::uint32_t>& permutation) {
+  std::vector<std::uint32_t> out(permutation.size());
+  for (std::uint32_t k = 0; k < permutation.size(); ++k) out[permutation[k]] = k;
+  return out;
 }
 
 }  // namespace pebble::state
