@@ -17,10 +17,12 @@ pebble_add_test(test_oblique_impact SOURCES verification/oblique_impact.cpp LABE
 pebble_add_test(test_rolling SOURCES verification/rolling.cpp LABELS verification)
 pebble_add_test(test_motion SOURCES verification/motion.cpp LABELS verification)
 pebble_add_test(test_convergence SOURCES verification/convergence.cpp LABELS verification)
+pebble_add_test(test_sticking SOURCES verification/sticking.cpp LABELS verification)
 pebble_add_test(test_neighbor SOURCES neighbor/verlet_list.cpp LABELS neighbor)
 pebble_add_test(test_validation SOURCES core/validation.cpp LABELS core)
 pebble_add_test(test_threads SOURCES core/threads.cpp LABELS core)
 pebble_add_test(test_sorting SOURCES core/sorting.cpp LABELS core)
+pebble_add_test(test_scene_changes SOURCES core/scene_changes.cpp LABELS core)
 # Clump shapes x rolling x integrator, one translation unit per shape.
 foreach(shape axisymmetric_clump clump)
   pebble_add_test(test_laws_${shape} SOURCES laws/clump_laws.cpp LABELS laws)
@@ -72,3 +74,21 @@ foreach(suite stability extremes rest)
   add_test(NAME test_stress_${suite}_long COMMAND test_stress_${suite} --test-suite=long)
   set_tests_properties(test_stress_${suite}_long PROPERTIES LABELS "stress;long")
 endforeach()
+
+# A policy written against the public headers alone, as docs/adding-a-policy.md shows.
+pebble_add_test(test_policy_extension SOURCES policy/rolling_spring.cpp LABELS laws)
+
+# Every public header compiles on its own (it includes what it uses), included twice (its guard
+# holds): one generated translation unit per header, compiled with the project's warnings.
+file(GLOB_RECURSE public_headers RELATIVE ${PROJECT_SOURCE_DIR}/include
+     ${PROJECT_SOURCE_DIR}/include/pebble/*.hpp)
+set(header_sources)
+foreach(header IN LISTS public_headers)
+  string(MAKE_C_IDENTIFIER ${header} stem)
+  set(source ${CMAKE_CURRENT_BINARY_DIR}/headers/${stem}.cpp)
+  file(CONFIGURE OUTPUT ${source} CONTENT "#include <${header}>\n#include <${header}>\n")
+  list(APPEND header_sources ${source})
+endforeach()
+add_library(test_headers_alone OBJECT ${header_sources})
+target_link_libraries(test_headers_alone PRIVATE pebble::pebble)
+pebble_strict_warnings(test_headers_alone)

@@ -137,7 +137,7 @@ void oblique_curve(std::ofstream& csv) {
   materials mats;
   const auto glass = mats.add({.density = 2500, .young_modulus = young, .poisson_ratio = 0.25});
   const auto rigid =
-      mats.add({.density = 1, .young_modulus = detail::infinity, .poisson_ratio = 0.25});
+      mats.add_rigid();
   mats.pair(glass, glass, {.restitution = e, .friction = mu});
   mats.pair(glass, rigid, {.restitution = e, .friction = mu});
   const double mass = 2500 * 4.0 / 3.0 * M_PI * r * r * r, e_star = young / (1 - 0.0625);

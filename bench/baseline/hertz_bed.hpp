@@ -1,6 +1,7 @@
 #pragma once
 // The hand-written baseline: Hertz-Mindlin, no rolling, spheres, plane walls, velocity Verlet
-// with the predicted end-of-step velocity for the damping, written out by hand with nothing
+// with the predicted end-of-step velocity for the damping and the half-step velocity (the one
+// that moved the positions) for the tangential springs, written out by hand with nothing
 // generic: one fused pass for kick, drift, prediction and the neighbour-list displacement test,
 // the contact loops with the force law inlined, one pass for the correction. It implements
 // exactly the physics of pebble's composed simulator with the same configuration (a test checks
@@ -10,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <stdexcept>
 #include <vector>
 
 namespace pebble::bench {
@@ -20,9 +22,18 @@ class hertz_baseline {
     vec3 point, normal;
   };
   struct pair_constants {
-    double effective_young, effective_shear, damping_ratio, friction;
+    double effective_young, effective_shear;
+    double normal_damping, tangential_damping;  ///< c_n / sqrt(S_n m*), c_t / sqrt(S_t m*)
+    double friction;
     double shear_young_root = 0;  ///< sqrt(G*/E*), set by the constructor
   };
+  /// The constants of pebble's Hertz-Mindlin coefficients of a pair (not a plastic one).
+  template <class Coefficients>
+  static pair_constants constants_of(const Coefficients& c) {
+    if (c.plastic) throw std::invalid_argument("the baseline has no plastic normal damping");
+    return {c.effective_young, c.effective_shear, c.normal_damping, c.tangential_damping,
+            c.friction};
+  }
 
   hertz_baseline(const std::vector<vec3>& x, const std::vector<double>& r, double density,
                  pair_constants particle, pair_constants wall, std::vector<plane> walls,
@@ -34,6 +45,8 @@ class hertz_baseline {
         t_(v_),
         f_prev_(v_),
         t_prev_(v_),
+        v_drift_(v_),
+        w_drift_(v_),
         r_(r),
         pp_(with_root(particle)),
         pw_(with_root(wall)),
@@ -48,7 +61,7 @@ class hertz_baseline {
     }
     for (const plane& p : walls) walls_.push_back({p, {}, {}, {}});
     rebuild();
-    forces();
+    forces(0);  // the loads of the start, springs untouched
   }
 
   void step() {
@@ -60,13 +73,16 @@ class hertz_baseline {
       const vec3 v_half = v_[i] + half * a;
       x_[i] += h * v_half;
       v_[i] = v_half + half * a;  // predicted v_{n+1}, corrected below
-      w_[i] += h * inv_i_[i] * t_[i];
+      const vec3 alpha = inv_i_[i] * t_[i];
+      v_drift_[i] = v_half;
+      w_drift_[i] = w_[i] + half * alpha;
+      w_[i] += h * alpha;
       f_prev_[i] = f_[i];
       t_prev_[i] = t_[i];
       moved = std::max(moved, (x_[i] - x_ref_[i]).squaredNorm());
     }
     if (moved > 0.25 * skin_ * skin_) rebuild();
-    forces();
+    forces(h);
     for (std::size_t i = 0; i < n; ++i) {
       v_[i] += half * inv_m_[i] * (f_[i] - f_prev_[i]);
       w_[i] += half * inv_i_[i] * (t_[i] - t_prev_[i]);
@@ -86,23 +102,22 @@ class hertz_baseline {
     std::vector<std::uint32_t> old_element;
   };
 
-  static constexpr double sqrt_five_sixths = 0.91287092917527685576;
-
   static pair_constants with_root(pair_constants c) {
     c.shear_young_root = std::sqrt(c.effective_shear / c.effective_young);
     return c;
   }
 
-  /// Hertz-Mindlin on one contact; returns the force on i and updates the spring.
-  vec3 hertz_mindlin(const vec3& n, double overlap, const vec3& v_rel, double radius, double mass,
-                     const pair_constants& c, vec3& spring) const {
+  /// Hertz-Mindlin on one contact; returns the force on i and advances the spring by the
+  /// tangential part of v_drift (the relative velocity that moved the positions) times h.
+  vec3 hertz_mindlin(const vec3& n, double overlap, const vec3& v_rel, const vec3& v_drift,
+                     double h, double radius, double mass, const pair_constants& c,
+                     vec3& spring) const {
     const double vn = v_rel.dot(n);
     const vec3 vt = v_rel - vn * n;
     const double a = std::sqrt(radius * overlap);
     const double sn = 2 * c.effective_young * a, st = 8 * c.effective_shear * a;
-    const double damp = -2 * sqrt_five_sixths * c.damping_ratio;
     const double root = std::sqrt(sn * mass);
-    const double fn = std::max(0.0, 2.0 / 3.0 * sn * overlap + damp * root * vn);
+    const double fn = std::max(0.0, 2.0 / 3.0 * sn * overlap + c.normal_damping * root * vn);
     const double before = spring.squaredNorm();
     if (before != 0) {
       const double along = spring.dot(n);
@@ -115,8 +130,8 @@ class hertz_baseline {
         if (after > 0) spring *= std::sqrt(before / after);
       }
     }
-    spring += vt * dt_;
-    vec3 ft = -damp * (2 * c.shear_young_root * root) * vt - st * spring;
+    spring += h * (v_drift - v_drift.dot(n) * n);
+    vec3 ft = -c.tangential_damping * (2 * c.shear_young_root * root) * vt - st * spring;
     const double limit = c.friction * fn, ft2 = ft.squaredNorm();
     if (ft2 > limit * limit) {
       ft *= limit / std::sqrt(ft2);
@@ -125,7 +140,8 @@ class hertz_baseline {
     return ft - fn * n;
   }
 
-  void forces() {
+  /// The loads; the springs advance over h (0: the loads of the state as it is).
+  void forces(double h) {
     const std::size_t n = x_.size();
     for (std::size_t i = 0; i < n; ++i) {
       f_[i].setZero();
@@ -133,7 +149,7 @@ class hertz_baseline {
     }
     touching_ = 0;
     for (std::uint32_t i = 0; i < n; ++i) {
-      const vec3 xi = x_[i], vi = v_[i], wi = w_[i];
+      const vec3 xi = x_[i], vi = v_[i], wi = w_[i], vdi = v_drift_[i], wdi = w_drift_[i];
       const double ri = r_[i];
       vec3 fi = vec3::Zero(), ti = vec3::Zero();
       for (std::uint32_t s = row_[i]; s < row_[i + 1]; ++s) {
@@ -151,8 +167,11 @@ class hertz_baseline {
         const vec3 nrm = d * (reach * mass_sum * q);
         const vec3 arm_i = (ri - 0.5 * overlap) * nrm, arm_j = arm_i - d;
         const vec3 v_rel = (vi + wi.cross(arm_i)) - (v_[j] + w_[j].cross(arm_j));
-        const vec3 force = hertz_mindlin(nrm, overlap, v_rel, ri * r_[j] * dist * mass_sum * q,
-                                         dist * reach * q, pp_, spring_[s]);
+        const vec3 v_drift =
+            (vdi + wdi.cross(arm_i)) - (v_drift_[j] + w_drift_[j].cross(arm_j));
+        const vec3 force = hertz_mindlin(nrm, overlap, v_rel, v_drift, h,
+                                         ri * r_[j] * dist * mass_sum * q, dist * reach * q, pp_,
+                                         spring_[s]);
         fi += force;
         ti += arm_i.cross(force);
         f_[j] -= force;
@@ -172,7 +191,8 @@ class hertz_baseline {
         ++touching_;
         const vec3 nrm = -wl.p.normal;
         const vec3 arm = (r_[e] - 0.5 * overlap) * nrm;
-        const vec3 force = hertz_mindlin(nrm, overlap, v_[e] + w_[e].cross(arm), r_[e],
+        const vec3 force = hertz_mindlin(nrm, overlap, v_[e] + w_[e].cross(arm),
+                                         v_drift_[e] + w_drift_[e].cross(arm), h, r_[e],
                                          1 / inv_m_[e], pw_, wl.spring[k]);
         f_[e] += force;
         t_[e] += arm.cross(force);
@@ -250,7 +270,7 @@ class hertz_baseline {
     x_ref_ = x_;
   }
 
-  std::vector<vec3> x_, v_, w_, f_, t_, f_prev_, t_prev_, x_ref_;
+  std::vector<vec3> x_, v_, w_, f_, t_, f_prev_, t_prev_, v_drift_, w_drift_, x_ref_;
   std::vector<double> r_, inv_m_, inv_i_;
   std::vector<std::uint32_t> row_, nbr_;
   std::vector<vec3> spring_;

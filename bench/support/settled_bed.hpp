@@ -66,16 +66,16 @@ void settle(Sim& sim, double least, double most) {
 /// coefficients, time step, skin, gravity) read from `sim`.
 template <class Sim>
 hertz_baseline baseline_for(const bed& b, const bed_materials& m, const Sim& sim) {
-  const auto& pp = sim.pair_table()(m.glass.index, m.glass.index);
-  const auto& pw = sim.pair_table()(m.glass.index, m.wall.index);
+  const auto& pp = sim.pairs()(m.glass.index, m.glass.index);
+  const auto& pw = sim.pairs()(m.glass.index, m.wall.index);
   const std::vector<hertz_baseline::plane> walls{{{0, 0, 0}, {0, 0, 1}},
                                                  {{0, 0, 0}, {1, 0, 0}},
                                                  {{b.box, 0, 0}, {-1, 0, 0}},
                                                  {{0, 0, 0}, {0, 1, 0}},
                                                  {{0, b.box, 0}, {0, -1, 0}}};
   return hertz_baseline(b.position, b.radius, 2500,
-                        {pp.effective_young, pp.effective_shear, pp.damping_ratio, pp.friction},
-                        {pw.effective_young, pw.effective_shear, pw.damping_ratio, pw.friction},
+                        hertz_baseline::constants_of(pp.contact),
+                        hertz_baseline::constants_of(pw.contact),
                         walls, sim.gravity(), sim.time_step(), sim.skin());
 }
 

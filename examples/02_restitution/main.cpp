@@ -22,7 +22,7 @@ double achieved(double e, Contact law) {
   pebble::materials mats;
   const auto glass = mats.add({.density = 2500, .shear_modulus = 8.31e7, .poisson_ratio = 0.3});
   const auto rigid =
-      mats.add({.density = 1, .young_modulus = pebble::detail::infinity, .poisson_ratio = 0.3});
+      mats.add_rigid();
   mats.pair(glass, glass, {.restitution = e});
   mats.pair(glass, rigid, {.restitution = e});
   pebble::simulation<impact<Contact>> sim{mats, law};

@@ -15,10 +15,7 @@
 #include <pebble/observe/every.hpp>
 #include <pebble/observe/observables.hpp>
 #include <pebble/observe/packing.hpp>
-#include <pebble/rolling/constant_torque.hpp>
-#include <pebble/rolling/none.hpp>
-#include <pebble/rolling/rvd.hpp>
-#include <pebble/rolling/viscous.hpp>
+#include <pebble/rolling/models.hpp>
 #include <pebble/shape/axisymmetric_clump.hpp>
 #include <pebble/shape/clump.hpp>
 #include <pebble/shape/sphere.hpp>

@@ -8,7 +8,8 @@
 #include <pebble/core/index_range.hpp>
 #include <pebble/core/inline.hpp>
 #include <pebble/core/materials.hpp>
-#include <pebble/core/pair_coefficients.hpp>
+#include <pebble/core/effective_moduli.hpp>
+#include <pebble/core/pair_table.hpp>
 #include <pebble/core/time_step.hpp>
 #include <pebble/detail/config_check.hpp>
 #include <pebble/detail/contact_kernel.hpp>
@@ -61,6 +62,9 @@ class simulation {
 
   using bodies_type = state::body_store<shape_type, rotation_scheme, keeps_previous_loads>;
   static constexpr bool has_orientation = bodies_type::has_orientation;
+  /// The springs advance with the drift velocities, kept apart from the evaluation velocities
+  /// by integrators that predict the latter (velocity_verlet).
+  static constexpr bool separate_drift = bodies_type::separate_drift;
   using rotation_quaternion = integrate::rotation::quaternion;
   /// What `add` takes as the orientation of a body: the axis of an axisymmetric clump, the
   /// quaternion of a general one (spheres have none).
@@ -69,16 +73,16 @@ class simulation {
   /// A time step above this fraction of the Rayleigh time draws a warning.
   static constexpr double rayleigh_warning_fraction = 0.3;
 
+  using pair_table_type = ::pebble::pair_table<contact_law, rolling_model>;
+
+  /// Validates the policies' parameters, then derives every material pair's constants.
   explicit simulation(materials mats, contact_law contact = {}, rolling_model rolling = {})
       : materials_(std::move(mats)),
-        pairs_(materials_),
-        contact_(contact),
-        rolling_(rolling),
+        contact_(validated(contact)),
+        rolling_(validated(rolling)),
+        pairs_(materials_, contact_, rolling_),
         particle_materials_(materials_.size(), false),
-        wall_materials_(materials_.size(), false) {
-    contact_.validate();
-    rolling_.validate();
-  }
+        wall_materials_(materials_.size(), false) {}
 
   // ---- scene -------------------------------------------------------------------------------
 
@@ -246,14 +250,13 @@ class simulation {
         if (j == none) continue;
         const double mj = bodies_.mass(bodies_.body_of(j));
         const double r = radius[i] * radius[j] / (radius[i] + radius[j]);
-        t = std::min(
-            t, undamped_hertz_impact(pairs_(a, b).effective_young, r, mi * mj / (mi + mj), speed)
-                   .contact_time);
+        t = std::min(t, undamped_hertz_impact(young(a, b), r, mi * mj / (mi + mj), speed)
+                            .contact_time);
       }
       walls_.for_each_set([&](const auto& set) {
         for (std::uint32_t wm : set.material)
-          t = std::min(t, undamped_hertz_impact(pairs_(a, wm).effective_young, radius[i], mi, speed)
-                              .contact_time);
+          t = std::min(
+              t, undamped_hertz_impact(young(a, wm), radius[i], mi, speed).contact_time);
       });
     }
     return t;
@@ -264,7 +267,7 @@ class simulation {
   /// Advances one time step.
   void step() {
     prepare();
-    stepper s{*this};
+    stepper s{*this, dt_};
     integrator::step(s, dt_);
     gather_pending_spills();
     time_ += dt_;
@@ -285,9 +288,15 @@ class simulation {
     }
   }
 
-  /// Computes the loads of the current state without advancing (they are what force() and
-  /// torque() report). A time step must be set: the history update uses it.
-  void update_loads() { prepare(); }
+  /// Computes the loads of the current state (what force() and torque() report, and what the
+  /// next step starts from) without advancing anything: contact histories are read, not
+  /// changed. Between steps the loads are otherwise those of the last evaluation, taken at the
+  /// velocities of that evaluation; a set_velocity changes them only from the next evaluation
+  /// on. A time step must be set (plastic damping and bounded rolling torques depend on it).
+  void update_loads() {
+    loads_stale_ = true;
+    prepare();
+  }
 
   // ---- state -----------------------------------------------------------------------------
 
@@ -319,7 +328,8 @@ class simulation {
   vec3 angular_momentum(std::uint32_t i) const { return bodies_.spin_momentum(checked(i)); }
   material_id material_of(std::uint32_t i) const { return {bodies_.material[checked(i)]}; }
   const materials& material_registry() const noexcept { return materials_; }
-  const detail::pair_table& pair_table() const noexcept { return pairs_; }
+  /// The contact law's and the rolling model's constants of every material pair.
+  const pair_table_type& pairs() const noexcept { return pairs_; }
   /// Read-only structure-of-arrays view of the bodies, for observers and writers, in storage
   /// order: its body s is particle particle_at(s), and the order changes when the bodies are
   /// sorted (sort_interval).
@@ -334,19 +344,30 @@ class simulation {
     return numbering_.particle_at(slot);
   }
 
+  // Changes between steps. None of them advances a contact history, and setting a value the
+  // state already has changes nothing. A new position rebuilds the neighbour lists and
+  // re-evaluates the loads (without advancing histories) before the next step; new velocities
+  // take effect at the next load evaluation, inside the next step. Each restarts the ledger.
+
   void set_position(std::uint32_t i, const vec3& x) {
     detail::require_finite_vector(detail::concat("set_position: particle #", i), x);
-    bodies_.set_position(checked(i), x);
+    const std::uint32_t slot = checked(i);
+    if (bodies_.position[slot] == x) return;
+    bodies_.set_position(slot, x);
     scene_changed();
   }
   void set_velocity(std::uint32_t i, const vec3& v) {
     detail::require_finite_vector(detail::concat("set_velocity: particle #", i), v);
-    bodies_.velocity[checked(i)] = v;
+    const std::uint32_t slot = checked(i);
+    if (bodies_.velocity[slot] == v) return;
+    bodies_.velocity[slot] = v;
     state_changed();
   }
   void set_angular_velocity(std::uint32_t i, const vec3& w) {
     detail::require_finite_vector(detail::concat("set_angular_velocity: particle #", i), w);
-    bodies_.set_angular_velocity(checked(i), w);
+    const std::uint32_t slot = checked(i);
+    if (bodies_.angular_velocity_of(slot) == w) return;
+    bodies_.set_angular_velocity(slot, w);
     state_changed();
   }
 
@@ -359,7 +380,9 @@ class simulation {
   void set_wall_velocity(wall_id<Kind> id, const vec3& v) {
     detail::require_finite_vector(detail::concat("set_wall_velocity: ", Kind::name, " #", id.index),
                                   v);
-    walls_.template get<Kind>().walls.at(id.index).velocity = v;
+    vec3& velocity = walls_.template get<Kind>().walls.at(id.index).velocity;
+    if (velocity == v) return;
+    velocity = v;
     state_changed();
   }
   /// Total force the elements exert on a wall in the last load evaluation [N].
@@ -382,10 +405,10 @@ class simulation {
   /// elastic energies over touching contacts [J].
   std::pair<double, double> contact_elastic_energy() const {
     double normal = 0, tangential = 0;
-    visit_touching([&](const contact::geometry& g, const pair_coefficients& p,
-                       const history_type& h, std::uint32_t, std::uint32_t) {
-      normal += contact_.normal_energy(g, p);
-      tangential += contact_.tangential_energy(g, p, h.contact);
+    visit_touching([&](const contact::geometry& g, const pair_entry& p, const history_type& h,
+                       std::uint32_t, std::uint32_t) {
+      normal += contact_.normal_energy(g, p.contact);
+      tangential += contact_.tangential_energy(g, p.contact, h.contact);
     });
     return {normal, tangential};
   }
@@ -393,7 +416,7 @@ class simulation {
   /// Calls f(contact_view) for every touching contact at the current positions.
   template <class F>
   void for_each_contact(F&& f) const {
-    visit_touching([&](const contact::geometry& g, const pair_coefficients&, const history_type&,
+    visit_touching([&](const contact::geometry& g, const pair_entry&, const history_type&,
                        std::uint32_t i, std::uint32_t j) {
       f(contact_view{numbering_.particle_at(i),
                      j == contact_view::wall ? j : numbering_.particle_at(j), g.overlap});
@@ -418,10 +441,23 @@ class simulation {
 
  private:
   using wall_store = detail::wall_store<history_type, wall_kinds>;
+  using pair_entry = typename pair_table_type::entry;
+
+  template <class Policy>
+  static const Policy& validated(const Policy& p) {
+    p.validate();
+    return p;
+  }
+
+  /// E* of two materials, for the time-step estimates.
+  double young(std::uint32_t a, std::uint32_t b) const {
+    return effective_young(materials_[material_id{a}], materials_[material_id{b}]);
+  }
 
   /// The moves integrators compose a step from (integrate/concept.hpp).
   struct stepper {
     simulation& s;
+    double dt;  ///< the step being taken
     void kick(double h) {
       s.for_bodies([&](index_range r, unsigned) { s.bodies_.kick(h, s.gravity_, r); });
       s.ledger_.account_kick(s.bodies_, s.gravity_, h);
@@ -460,9 +496,11 @@ class simulation {
         s.displacement_known_ = true;
       }
     }
-    void evaluate_loads() {
+    /// Loads at the current state; the contact histories advance by history_step (the time
+    /// since the last evaluation, over which the last drift moved the positions).
+    void evaluate_loads(double history_step) {
       s.refresh_neighbors();
-      s.evaluate_loads(spill_gathering::with_next_body_pass);
+      s.template evaluate_loads<true>({dt, history_step}, spill_gathering::with_next_body_pass);
     }
     void correct(double h) requires keeps_previous_loads {
       s.for_bodies([&](index_range r, unsigned) { s.bodies_.kick_correction(h, r); });
@@ -559,11 +597,12 @@ class simulation {
   /// Bodies or walls were added or moved: lists and loads must be rebuilt, the ledger restarts.
   void scene_changed() noexcept {
     lists_stale_ = true;
+    loads_stale_ = true;
     state_changed();
     step_checked_ = false;
   }
-  /// Velocities changed: loads depend on them.
-  void state_changed() noexcept { loads_stale_ = true; }
+  /// Velocities changed: the ledger restarts (its balance starts from the kinetic energy).
+  void state_changed() noexcept { ledger_stale_ = true; }
 
   void warn(const std::string& message) const {
     if (warn_)
@@ -583,14 +622,21 @@ class simulation {
                             " contacts may be inaccurate or unstable"));
       step_checked_ = true;
     }
-    if (!loads_stale_) return;
+    if (loads_stale_) look_at_loads();
+    if (ledger_stale_) {
+      if constexpr (has_energy_ledger) {
+        ledger_.reset_totals();
+        ledger_initial_kinetic_ = kinetic_energy();
+      }
+      ledger_stale_ = false;
+    }
+  }
+
+  /// The loads of the current state, histories untouched (see update_loads).
+  void look_at_loads() {
     if (lists_stale_) rebuild_lists();
     bodies_.refresh_angular_velocities();
-    evaluate_loads();
-    if constexpr (has_energy_ledger) {
-      ledger_.reset_totals();
-      ledger_initial_kinetic_ = kinetic_energy();
-    }
+    evaluate_loads<false>({dt_, 0.0});
   }
 
   double kinetic_energy() const noexcept {
@@ -855,11 +901,14 @@ class simulation {
   /// step (for_bodies), which then needs no task of its own.
   enum class spill_gathering { now, with_next_body_pass };
 
-  void evaluate_loads(spill_gathering gathering = spill_gathering::now) {
+  /// Contact loads at the current state. With Commit the histories advance by the step's
+  /// history_step; without, they are read and left as they are.
+  template <bool Commit>
+  void evaluate_loads(detail::load_step step, spill_gathering gathering = spill_gathering::now) {
     if (threads() > 1 && ++evaluations_since_split_ > evaluations_per_split) share_work();
     bodies_.keep_previous_loads();
     ledger_.clear_records(threads());
-    auto contacts = [&](unsigned t) { evaluate_contacts(t); };
+    auto contacts = [&](unsigned t) { evaluate_contacts<Commit>(t, step); };
     in_parallel(contacts);
     spills_pending_ = threads() > 1;
     if (gathering == spill_gathering::now) gather_pending_spills();
@@ -880,7 +929,8 @@ class simulation {
   }
 
   /// Thread t's contacts: the rows and wall candidates of its elements.
-  void evaluate_contacts(unsigned t) {
+  template <bool Commit>
+  void evaluate_contacts(unsigned t, detail::load_step step) {
     work_share& share = shares_[t];
     const bool timed = threads() > 1;  // the times only steer the split between threads
     const auto start =
@@ -893,8 +943,8 @@ class simulation {
     const index_range rows{
         share.elements.first,
         std::min(share.elements.last, static_cast<std::uint32_t>(pair_list_.rows()))};
-    evaluate_pairs(rows, out, share.pair_violation, t);
-    walls_.for_each_set([&](auto& set) { evaluate_walls(set, out, share, t); });
+    evaluate_pairs<Commit>(rows, out, share.pair_violation, t, step);
+    walls_.for_each_set([&](auto& set) { evaluate_walls<Commit>(set, out, share, t, step); });
     if (timed)
       share.contact_seconds +=
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -925,28 +975,35 @@ class simulation {
         "contact too soft for the load"));
   }
 
+  template <bool Commit>
   PEBBLE_HOT void evaluate_pairs(index_range rows, load_target out, overlap_violation& violation,
-                                 [[maybe_unused]] unsigned lane) {
+                                 [[maybe_unused]] unsigned lane, detail::load_step step) {
     const auto& x = bodies_.element_positions();
     const auto& r = bodies_.element_radii();
+    [[maybe_unused]] const auto& drift_v = bodies_.drift_velocity();
+    [[maybe_unused]] const auto& drift_w = bodies_.drift_angular_velocity();
     for (std::uint32_t ei = rows.first; ei < rows.last; ++ei) {
       const std::uint32_t begin = pair_list_.row_begin(ei), end = pair_list_.row_end(ei);
       if (begin == end) continue;
       const std::uint32_t bi = bodies_.body_of(ei);
       const vec3 xi = x[ei], centre_i = bodies_.position[bi];
       const vec3 vi = bodies_.velocity[bi], wi = bodies_.angular_velocity[bi];
+      [[maybe_unused]] vec3 drift_vi, drift_wi;
+      if constexpr (separate_drift) {
+        drift_vi = drift_v[bi];
+        drift_wi = drift_w[bi];
+      }
       const double ri = r[ei], inv_mi = bodies_.inverse_mass[bi];
       const double inv_ii = bodies_.rolling_inverse_inertia(bi);
-      const pair_coefficients* pairs_of_i = pairs_.row(bodies_.material[bi]);
+      const pair_entry* pairs_of_i = pairs_.row(bodies_.material[bi]);
       vec3 force_i = vec3::Zero(), torque_i = vec3::Zero();
       for (std::uint32_t slot = begin; slot < end; ++slot) {
         const std::uint32_t ej = pair_list_.neighbor(slot);
-        history_type& history = pair_list_.history(slot);
         const vec3 d = x[ej] - xi;
         const double reach = ri + r[ej];
         const double distance2 = d.squaredNorm();
         if (distance2 >= reach * reach) {
-          history = history_type{};
+          if constexpr (Commit) pair_list_.history(slot) = history_type{};
           continue;
         }
         const std::uint32_t bj = bodies_.body_of(ej);
@@ -960,18 +1017,23 @@ class simulation {
         const vec3 arm_i = element_arm(xi, centre_i, ri, overlap, n);
         const vec3 arm_j = partner_arm(centre_i, arm_i, d, bj);
         const vec3& wj = bodies_.angular_velocity[bj];
-        const detail::contact_frame frame{
-            n,
-            overlap,
-            (vi + wi.cross(arm_i)) - (bodies_.velocity[bj] + wj.cross(arm_j)),
-            ri * r[ej] * distance * mass_sum * reciprocal,
-            distance * reach * reciprocal,
-            wi,
-            wj,
-            inv_ii + bodies_.rolling_inverse_inertia(bj)};
-        const pair_coefficients& p = pairs_of_i[bodies_.material[bj]];
+        detail::contact_frame frame{n,
+                                    overlap,
+                                    (vi + wi.cross(arm_i)) - (bodies_.velocity[bj] + wj.cross(arm_j)),
+                                    vec3{},
+                                    ri * r[ej] * distance * mass_sum * reciprocal,
+                                    distance * reach * reciprocal,
+                                    wi,
+                                    wj,
+                                    inv_ii + bodies_.rolling_inverse_inertia(bj)};
+        if constexpr (separate_drift)
+          frame.drift_velocity =
+              (drift_vi + drift_wi.cross(arm_i)) - (drift_v[bj] + drift_w[bj].cross(arm_j));
+        const pair_entry& p = pairs_of_i[bodies_.material[bj]];
+        history_type copy;
+        history_type& history = Commit ? pair_list_.history(slot) : (copy = pair_list_.history(slot));
         const detail::contact_loads loads =
-            detail::resolve_contact(contact_, rolling_, frame, p, history, dt_);
+            detail::resolve_contact<separate_drift>(contact_, rolling_, frame, p, history, step);
         force_i += loads.force_on_i;
         torque_i += arm_i.cross(loads.force_on_i);
         vec3 taken_from_j = arm_j.cross(loads.force_on_i);  // the torque j loses
@@ -1012,11 +1074,13 @@ class simulation {
       return (centre_i + arm_i) - bodies_.position[bj];
   }
 
-  template <class Set>
+  template <bool Commit, class Set>
   PEBBLE_HOT void evaluate_walls(Set& set, const load_target& out, work_share& share,
-                                 unsigned lane) {
+                                 unsigned lane, detail::load_step step) {
     const auto& x = bodies_.element_positions();
     const auto& r = bodies_.element_radii();
+    [[maybe_unused]] const auto& drift_v = bodies_.drift_velocity();
+    [[maybe_unused]] const auto& drift_w = bodies_.drift_angular_velocity();
     for (std::size_t w = 0; w < set.walls.size(); ++w) {
       const auto& wall = set.walls[w];
       auto& candidates = set.candidates[w];
@@ -1025,10 +1089,9 @@ class simulation {
       const index_range own = candidates.within(share.elements);
       for (std::uint32_t k = own.first; k < own.last; ++k) {
         const std::uint32_t e = candidates.element(k);
-        history_type& history = candidates.history(k);
         const double overlap = r[e] - wall.signed_distance(x[e]);
         if (overlap <= 0) {
-          history = history_type{};
+          if constexpr (Commit) candidates.history(k) = history_type{};
           continue;
         }
         const std::uint32_t b = bodies_.body_of(e);
@@ -1038,17 +1101,22 @@ class simulation {
         const vec3 point = bodies_.position[b] + arm;
         const vec3 wall_velocity = wall.velocity_at(point);
         const vec3& wb = bodies_.angular_velocity[b];
-        const detail::contact_frame frame{n,
-                                          overlap,
-                                          bodies_.velocity[b] + wb.cross(arm) - wall_velocity,
-                                          r[e],
-                                          bodies_.mass(b),
-                                          wb,
-                                          wall_spin,
-                                          bodies_.rolling_inverse_inertia(b)};
-        const pair_coefficients& p = pairs_(bodies_.material[b], set.material[w]);
+        detail::contact_frame frame{n,
+                                    overlap,
+                                    bodies_.velocity[b] + wb.cross(arm) - wall_velocity,
+                                    vec3{},
+                                    r[e],
+                                    bodies_.mass(b),
+                                    wb,
+                                    wall_spin,
+                                    bodies_.rolling_inverse_inertia(b)};
+        if constexpr (separate_drift)
+          frame.drift_velocity = drift_v[b] + drift_w[b].cross(arm) - wall_velocity;
+        const pair_entry& p = pairs_(bodies_.material[b], set.material[w]);
+        history_type copy;
+        history_type& history = Commit ? candidates.history(k) : (copy = candidates.history(k));
         const detail::contact_loads loads =
-            detail::resolve_contact(contact_, rolling_, frame, p, history, dt_);
+            detail::resolve_contact<separate_drift>(contact_, rolling_, frame, p, history, step);
         out.force[b] += loads.force_on_i;
         out.torque[b] += arm.cross(loads.force_on_i);
         if constexpr (rolling_model::active) out.torque[b] += loads.rolling.on_i;
@@ -1080,6 +1148,7 @@ class simulation {
                                   overlap,
                                   0,
                                   vec3::Zero(),
+                                  vec3::Zero(),
                                   r[ei] * r[ej] / (r[ei] + r[ej]),
                                   1 / (bodies_.inverse_mass[bi] + bodies_.inverse_mass[bj])};
         f(g, pairs_(bodies_.material[bi], bodies_.material[bj]), pair_list_.history(slot), bi, bj);
@@ -1092,7 +1161,8 @@ class simulation {
           if (overlap <= 0) continue;
           const std::uint32_t b = bodies_.body_of(e);
           const contact::geometry g{
-              -set.walls[w].normal_at(x[e]), overlap, 0, vec3::Zero(), r[e], bodies_.mass(b)};
+              -set.walls[w].normal_at(x[e]), overlap, 0, vec3::Zero(), vec3::Zero(), r[e],
+              bodies_.mass(b)};
           f(g, pairs_(bodies_.material[b], set.material[w]), set.candidates[w].history(k), b,
             contact_view::wall);
         }
@@ -1100,9 +1170,9 @@ class simulation {
   }
 
   materials materials_;
-  detail::pair_table pairs_;
   contact_law contact_;
   rolling_model rolling_;
+  pair_table_type pairs_;
   bodies_type bodies_;
   neighbor::verlet_list<history_type> pair_list_;
   [[no_unique_address]] wall_store walls_;
@@ -1132,6 +1202,7 @@ class simulation {
   std::uint64_t list_builds_ = 0;
   bool lists_stale_ = true;
   bool loads_stale_ = true;
+  bool ledger_stale_ = true;  ///< the ledger restarts at the next step
   bool spills_pending_ = false;  ///< the last contact pass's spills are not yet added
   bool step_checked_ = false;
 };

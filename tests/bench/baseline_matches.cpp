@@ -39,11 +39,11 @@ TEST_CASE("the hand-written Hertz-Mindlin baseline reproduces the composed simul
   sim.time_step(0.2 * sim.rayleigh_time_step());
   sim.skin(0.001);
   sim.sort_interval(0);  // the baseline keeps the bodies in the order they were given
-  const auto& pp = sim.pair_table()(m.glass.index, m.glass.index);
-  const auto& pw = sim.pair_table()(m.glass.index, m.steel.index);
+  const auto& pp = sim.pairs()(m.glass.index, m.glass.index);
+  const auto& pw = sim.pairs()(m.glass.index, m.steel.index);
   bench::hertz_baseline base(
-      x, r, 2500, {pp.effective_young, pp.effective_shear, pp.damping_ratio, pp.friction},
-      {pw.effective_young, pw.effective_shear, pw.damping_ratio, pw.friction}, walls, sim.gravity(),
+      x, r, 2500, bench::hertz_baseline::constants_of(pp.contact),
+      bench::hertz_baseline::constants_of(pw.contact), walls, sim.gravity(),
       sim.time_step(), sim.skin());
   std::size_t touching_steps = 0;
   int first_difference = -1;

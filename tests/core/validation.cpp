@@ -61,11 +61,12 @@ TEST_CASE("materials: density, moduli and Poisson ratio are checked") {
   CHECK(mats[a].shear_modulus == doctest::Approx(1e7));
 }
 
-TEST_CASE("pair parameters: restitution in (0, 1], non-negative frictions, known materials") {
+TEST_CASE("pair parameters: restitution in [0, 1], non-negative frictions, known materials") {
   materials mats;
   const auto a = mats.add({.density = 1000, .shear_modulus = 1e7, .poisson_ratio = 0.3});
-  CHECK(contains(message_of([&] { mats.pair(a, a, {.restitution = 0}); }),
-                 "restitution = 0 is outside the allowed range (0, 1]"));
+  CHECK_NOTHROW(mats.pair(a, a, {.restitution = 0}));  // fully plastic
+  CHECK(contains(message_of([&] { mats.pair(a, a, {.restitution = -0.1}); }),
+                 "restitution = -0.1 is outside the allowed range [0, 1]"));
   CHECK(contains(message_of([&] { mats.pair(a, a, {.restitution = 1.2}); }), "restitution = 1.2"));
   CHECK(contains(message_of([&] { mats.pair(a, a, {.restitution = 0.5, .friction = -0.1}); }),
                  "friction = -0.1 is outside the allowed range [0, inf)"));
@@ -76,20 +77,47 @@ TEST_CASE("pair parameters: restitution in (0, 1], non-negative frictions, known
                  "second material id = 3 is outside the allowed range [0, 1)"));
 }
 
-TEST_CASE("effective moduli follow PHYSICS.md") {
+TEST_CASE("effective moduli and damping follow docs/physics/contact.md") {
   materials mats;
   const auto a = mats.add({.density = 1000, .young_modulus = 1e8, .poisson_ratio = 0.25});
   const auto b = mats.add({.density = 1000, .young_modulus = 3e8, .poisson_ratio = 0.4});
-  const auto rigid = mats.add({.density = 1000, .young_modulus = infinite, .poisson_ratio = 0.3});
+  const auto rigid = mats.add_rigid();
+  const auto also_rigid =
+      mats.add({.density = 1000, .young_modulus = infinite, .poisson_ratio = 0.3});
+  CHECK(mats[rigid].rigid());
   const pair_parameters p{.restitution = 0.5};
-  const auto ab = make_pair_coefficients(mats[a], mats[b], p);
+  const contact::hertz_mindlin law;
+  const auto ab = law.derive(mats[a], mats[b], p);
   CHECK(ab.effective_young == doctest::Approx(1 / ((1 - 0.0625) / 1e8 + (1 - 0.16) / 3e8)));
   CHECK(ab.effective_shear == doctest::Approx(1 / (2 * 1.75 * 1.25 / 1e8 + 2 * 1.6 * 1.4 / 3e8)));
-  const auto ar = make_pair_coefficients(mats[a], mats[rigid], p);
-  CHECK(ar.effective_young == doctest::Approx(1e8 / (1 - 0.0625)));
-  CHECK(make_pair_coefficients(mats[a], mats[a], {.restitution = 1}).damping_ratio == 0.0);
-  CHECK(ab.damping_ratio ==
-        doctest::Approx(std::log(0.5) / std::sqrt(std::log(0.5) * std::log(0.5) + M_PI * M_PI)));
+  CHECK(law.derive(mats[a], mats[rigid], p).effective_young == doctest::Approx(1e8 / (1 - 0.0625)));
+  CHECK(law.derive(mats[a], mats[also_rigid], p).effective_young ==
+        law.derive(mats[a], mats[rigid], p).effective_young);
+  const auto elastic = law.derive(mats[a], mats[a], {.restitution = 1});
+  CHECK(elastic.normal_damping == 0.0);
+  CHECK(elastic.tangential_damping == 0.0);
+  const double beta = std::log(0.5) / std::sqrt(std::log(0.5) * std::log(0.5) + M_PI * M_PI);
+  CHECK(ab.tangential_damping == doctest::Approx(-2 * std::sqrt(5.0 / 6) * beta));
+  // The literal EDEM rule uses beta for the normal dashpot too; the achieved rule needs more
+  // damping, the clamp having raised the rebound.
+  const auto edem = contact::hertz_mindlin{.damping = contact::damping_rule::edem_formula}.derive(
+      mats[a], mats[b], p);
+  CHECK(edem.normal_damping == doctest::Approx(-2 * std::sqrt(5.0 / 6) * beta));
+  CHECK(ab.normal_damping > 1.1 * edem.normal_damping);
+  CHECK(law.derive(mats[a], mats[b], {.restitution = 0}).plastic);
+  CHECK_FALSE(edem.plastic);
+}
+
+TEST_CASE("a rigid material is for walls only") {
+  materials mats;
+  const auto glass = mats.add({.density = 2500, .young_modulus = 6e10, .poisson_ratio = 0.25});
+  const auto rigid = mats.add_rigid();
+  mats.pair(glass, glass, {.restitution = 0.5});
+  mats.pair(glass, rigid, {.restitution = 0.5});
+  simulation<plane_config> sim(mats);
+  CHECK(contains(message_of([&] { sim.add(shape::sphere{1e-3}, rigid, vec3::Zero()); }),
+                 "is rigid (infinite modulus); only walls may be rigid"));
+  CHECK_NOTHROW(sim.add_wall(wall::plane{{0, 0, -1}, {0, 0, 1}}, rigid));
 }
 
 TEST_CASE("particles: radius, state, material and walls are checked") {

@@ -1,7 +1,8 @@
 #pragma once
 // The cartesian product of the policy families, as a std::tuple of bundles for doctest's
-// TEST_CASE_TEMPLATE_APPLY. Adding a rolling model or an integrator here adds it to every product
-// test; contact laws are listed in tests/CMakeLists.txt, one translation unit each.
+// TEST_CASE_TEMPLATE_APPLY. The rolling models are those of pebble/rolling/models.hpp; adding an
+// integrator here adds it to every product test; contact laws are listed in tests/CMakeLists.txt,
+// one translation unit each.
 #include <pebble/pebble.hpp>
 
 #include <boost/hana/cartesian_product.hpp>
@@ -18,8 +19,12 @@ namespace pebble::test {
 
 namespace hana = boost::hana;
 
-inline constexpr auto rolling_models =
-    hana::tuple_t<rolling::none, rolling::constant_torque, rolling::rvd, rolling::viscous>;
+/// Every model of the family list (rolling/models.hpp).
+template <class... Models>
+constexpr auto tuple_of(std::tuple<Models...>*) {
+  return hana::tuple_t<Models...>;
+}
+inline constexpr auto rolling_models = tuple_of(static_cast<rolling::models*>(nullptr));
 inline constexpr auto integrators =
     hana::tuple_t<integrate::velocity_verlet, integrate::symplectic_euler>;
 

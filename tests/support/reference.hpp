@@ -2,7 +2,7 @@
 // Reference solutions computed independently of the library: the normal impact of two bodies
 // under a damped, clamped normal law, integrated by classical Runge-Kutta at a step far below
 // the library's, with the end of contact located by linear interpolation inside the last step.
-#include <pebble/core/pair_coefficients.hpp>
+#include <cmath>
 
 #include <algorithm>
 #include <cmath>

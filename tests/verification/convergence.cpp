@@ -44,13 +44,13 @@ template <class Integrator>
 std::pair<double, double> errors(double steps_per_period) {
   materials mats;
   const auto glass = mats.add({.density = density, .shear_modulus = 8.31e7, .poisson_ratio = 0.3});
-  const auto rigid =
-      mats.add({.density = 1, .young_modulus = detail::infinity, .poisson_ratio = 0.3});
+  const auto rigid = mats.add_rigid();
   mats.pair(glass, glass, {.restitution = e});
   mats.pair(glass, rigid, {.restitution = e, .friction = 0, .rolling_friction = mu_r});
   const exact_oscillator x;
   simulation<test::bundle<contact::hookean, rolling::viscous, Integrator>> sim(
-      mats, contact::hookean{.normal_stiffness = k});
+      mats, contact::hookean{.normal_stiffness = k,
+                             .damping = contact::damping_rule::edem_formula});  // gamma above
   sim.add(shape::sphere{r}, glass, {0, 0, r - x.overlap(0)}, vec3::Zero(), {w0, 0, 0});
   sim.add_wall(wall::plane{{0, 0, 0}, {0, 0, 1}}, rigid);
   sim.gravity({0, 0, -g});

@@ -45,7 +45,7 @@ TEST_CASE("bouncing ball: apex heights (h - r) e^(2k) + r") {
   materials mats;
   const auto glass = mats.add({.density = density, .young_modulus = 7e10, .poisson_ratio = 0.25});
   const auto rigid =
-      mats.add({.density = 1, .young_modulus = detail::infinity, .poisson_ratio = 0.25});
+      mats.add_rigid();
   mats.pair(glass, glass, {.restitution = e});
   mats.pair(glass, rigid, {.restitution = e});
   simulation<test::bundle<>> sim(mats);

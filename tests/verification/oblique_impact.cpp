@@ -22,7 +22,7 @@ TEST_CASE_TEMPLATE("oblique impact in gross sliding: rebound spin and tangential
   materials mats;
   const auto glass = mats.add({.density = density, .young_modulus = 7e10, .poisson_ratio = 0.25});
   const auto rigid =
-      mats.add({.density = 1, .young_modulus = detail::infinity, .poisson_ratio = 0.25});
+      mats.add_rigid();
   mats.pair(glass, glass, {.restitution = e, .friction = mu});
   mats.pair(glass, rigid, {.restitution = e, .friction = mu});
   // Gross sliding throughout needs vt > 7/2 mu (1 + e) vn.

@@ -3,7 +3,7 @@
 // requirement in its own static_assert so that a missing member is named in the error.
 #include <pebble/contact/geometry.hpp>
 #include <pebble/core/history.hpp>
-#include <pebble/core/pair_coefficients.hpp>
+#include <pebble/core/materials.hpp>
 
 #include <concepts>
 #include <string_view>
@@ -15,26 +15,35 @@ concept HasHistoryType = requires {
   typename T::history_type;
 };
 
+/// The law's own pair constants and how they follow from two materials and their pair
+/// parameters (computed once per material pair; core/pair_table.hpp stores them).
 template <class T>
-concept HasEvaluate = HasHistoryType<T> &&
-    requires(const T law, const geometry& g, const pair_coefficients& p,
+concept HasCoefficients = requires(const T law, const resolved_material& m,
+                                   const pair_parameters& p) {
+  typename T::coefficients;
+  { law.derive(m, m, p) } -> std::same_as<typename T::coefficients>;
+};
+
+template <class T>
+concept HasEvaluate = HasHistoryType<T> && HasCoefficients<T> &&
+    requires(const T law, const geometry& g, const typename T::coefficients& c,
              typename T::history_type& h, double dt) {
-  { law.evaluate(g, p, h, dt) }
+  { law.evaluate(g, c, h, dt) }
   noexcept->std::same_as<force>;
 };
 
 template <class T>
-concept HasEnergies = HasHistoryType<T> &&
-    requires(const T law, const geometry& g, const pair_coefficients& p,
+concept HasEnergies = HasHistoryType<T> && HasCoefficients<T> &&
+    requires(const T law, const geometry& g, const typename T::coefficients& c,
              const typename T::history_type& h) {
-  { law.normal_energy(g, p) } -> std::convertible_to<double>;
-  { law.tangential_energy(g, p, h) } -> std::convertible_to<double>;
+  { law.normal_energy(g, c) } -> std::convertible_to<double>;
+  { law.tangential_energy(g, c, h) } -> std::convertible_to<double>;
 };
 
 template <class T>
 concept ContactLaw = std::semiregular<T> && HasHistoryType<T> &&
     std::semiregular<typename T::history_type> && MirrorableHistory<typename T::history_type> &&
-    HasEvaluate<T> && HasEnergies<T> && requires(const T law) {
+    HasCoefficients<T> && HasEvaluate<T> && HasEnergies<T> && requires(const T law) {
   { T::name } -> std::convertible_to<std::string_view>;
   law.validate();
 };
@@ -47,12 +56,16 @@ constexpr bool check_contact_law() {
     static_assert(MirrorableHistory<typename T::history_type>,
                   "a contact law's history_type needs void mirror() noexcept: the history seen "
                   "from the other body (re-sorting the bodies may swap a pair's sides)");
+  static_assert(HasCoefficients<T>,
+                "a contact law needs its pair constants: a type `coefficients` and coefficients "
+                "derive(const resolved_material&, const resolved_material&, const "
+                "pair_parameters&) const");
   static_assert(HasEvaluate<T>,
-                "a contact law needs: force evaluate(const geometry&, const pair_coefficients&, "
-                "history_type&, double dt) const noexcept");
+                "a contact law needs: force evaluate(const geometry&, const coefficients&, "
+                "history_type&, double dt) const noexcept (dt: the time step)");
   static_assert(HasEnergies<T>,
-                "a contact law needs normal_energy(geometry, pair_coefficients) and "
-                "tangential_energy(geometry, pair_coefficients, history_type) for the ledger");
+                "a contact law needs normal_energy(geometry, coefficients) and "
+                "tangential_energy(geometry, coefficients, history_type) for the ledger");
   static_assert(
       requires {
         { T::name } -> std::convertible_to<std::string_view>;

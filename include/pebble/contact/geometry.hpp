@@ -1,7 +1,7 @@
 #pragma once
-// What every contact law receives and returns. Geometry follows PHYSICS.md: the normal points
-// from element i towards element j (or into the wall), the overlap is positive while touching,
-// the normal speed is positive while the surfaces approach.
+// What every contact law receives and returns. The normal points from element i towards element
+// j (or into the wall), the overlap is positive while touching, the normal speed is positive
+// while the surfaces approach (docs/physics/contact.md, "Geometry").
 #include <pebble/core/vec3.hpp>
 
 namespace pebble::contact {
@@ -11,8 +11,12 @@ struct geometry {
   double overlap;            ///< delta > 0 [m]
   double normal_speed;       ///< v_n = v_rel . n, positive while closing [m/s]
   vec3 tangential_velocity;  ///< v_t = v_rel - v_n n, velocity of i relative to j [m/s]
-  double effective_radius;   ///< R* [m]
-  double effective_mass;     ///< m* [kg]
+  /// How far i's surface slid over j's in the tangent plane since the last evaluation: the
+  /// tangential part of the relative velocity that moved the positions, times the step the
+  /// histories advance by (zero when loads are re-evaluated without a step) [m].
+  vec3 tangential_increment;
+  double effective_radius;  ///< R* [m]
+  double effective_mass;    ///< m* [kg]
 };
 
 struct force {
@@ -21,13 +25,13 @@ struct force {
   vec3 tangential = vec3::Zero();  ///< tangential force on i [N]
 };
 
-/// The tangential spring of PHYSICS.md: the accumulated tangential displacement of i relative
-/// to j, kept in the current tangent plane. A default-constructed value means "no contact".
+/// The tangential spring: the accumulated tangential displacement of i relative to j, kept in
+/// the current tangent plane. A default-constructed value means "no contact".
 struct tangential_spring {
-  vec3 displacement = vec3::Zero();  ///< xi [m], accumulated from the velocity of i relative to j
+  vec3 displacement = vec3::Zero();  ///< xi [m], accumulated from the sliding of i over j
 
   /// The spring seen from j: the neighbour list may swap a pair's sides when the bodies are
-  /// re-sorted, and the relative velocity, hence xi, changes sign with them.
+  /// re-sorted, and the relative motion, hence xi, changes sign with them.
   void mirror() noexcept { displacement = -displacement; }
 };
 

@@ -1,11 +1,13 @@
 #pragma once
-// Linear spring-dashpot contact (Cundall & Strack 1979) with restitution damping and a
-// tangential spring capped by Coulomb friction. docs/physics/contact.md states the formulas,
-// units and caveats.
+// Linear spring-dashpot contact (Cundall & Strack 1979) with restitution damping (the requested
+// restitution is the achieved one) and a tangential spring capped by Coulomb friction.
+// docs/physics/contact.md states the formulas, units and caveats.
 #include <pebble/contact/detail/tangential.hpp>
 #include <pebble/contact/geometry.hpp>
+#include <pebble/contact/restitution.hpp>
+#include <pebble/core/effective_moduli.hpp>
 #include <pebble/core/error.hpp>
-#include <pebble/core/pair_coefficients.hpp>
+#include <pebble/core/materials.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -20,6 +22,8 @@ struct hookean {
   double design_speed = 0;                        ///< V [m/s], or 0 to use normal_stiffness
   double tangential_stiffness_ratio = 2.0 / 7.0;  ///< k_t / k_n; 2/7 equalises the normal and
                                                   ///< tangential periods of solid spheres
+  /// How the normal dashpot follows from the restitution (default: achieved as requested).
+  damping_rule damping = damping_rule::achieved_restitution;
 
   /// Per contact: the tangential spring, and k_n once derived from design_speed. k_n depends
   /// only on the two bodies (R*, m*, E*), so it is computed at first touch rather than with a
@@ -32,6 +36,15 @@ struct hookean {
   };
   static constexpr std::string_view name = "hookean";
 
+  /// Per material pair, computed once.
+  struct coefficients {
+    double effective_young = 0;     ///< E* [Pa], for design_speed
+    double normal_damping = 0;      ///< c_n / sqrt(m* k_n) = 2 zeta, >= 0
+    double tangential_damping = 0;  ///< c_t / sqrt(m* k_t) = -2 beta(e), >= 0
+    double friction = 0;            ///< mu_s
+    bool plastic = false;           ///< e = 0 with achieved_restitution
+  };
+
   void validate() const {
     const bool one_set = (normal_stiffness > 0) != (design_speed > 0);
     if (!one_set || !(normal_stiffness >= 0) || !(design_speed >= 0) ||
@@ -41,41 +54,61 @@ struct hookean {
           ", design_speed = ", design_speed, "; exactly one must be set, in (0, inf)"));
     pebble::detail::require_positive("contact::hookean.tangential_stiffness_ratio",
                                      tangential_stiffness_ratio);
+    if (damping != damping_rule::achieved_restitution && damping != damping_rule::edem_formula)
+      throw invalid_parameter(pebble::detail::concat(
+          "contact::hookean.damping = ", static_cast<int>(damping),
+          " is not a damping_rule (achieved_restitution or edem_formula)"));
+  }
+
+  coefficients derive(const resolved_material& a, const resolved_material& b,
+                      const pair_parameters& p) const {
+    coefficients c;
+    c.effective_young = effective_young(a, b);
+    c.tangential_damping = -2 * edem_damping_ratio(p.restitution);
+    c.friction = p.friction;
+    if (damping == damping_rule::edem_formula)
+      c.normal_damping = c.tangential_damping;
+    else if (p.restitution == 0)
+      c.plastic = true;
+    else
+      c.normal_damping = damping_for_restitution(linear_form, p.restitution);
+    return c;
   }
 
   /// k_n, either given or 16/15 sqrt(R*) E* (15 m* V^2 / (16 sqrt(R*) E*))^(1/5).
-  double stiffness(const geometry& g, const pair_coefficients& p) const noexcept {
+  double stiffness(const geometry& g, const coefficients& c) const noexcept {
     if (normal_stiffness > 0) return normal_stiffness;
-    const double hertz = std::sqrt(g.effective_radius) * p.effective_young;
+    const double hertz = std::sqrt(g.effective_radius) * c.effective_young;
     return 16.0 / 15.0 * hertz *
            std::pow(15 * g.effective_mass * design_speed * design_speed / (16 * hertz), 0.2);
   }
 
-  /// F_n = k_n delta + gamma_n v_n, clamped at 0; F_t = -k_t xi - gamma_t v_t, capped at
-  /// mu_s F_n; gamma = 2 sqrt(m* k) (-ln e) / sqrt(ln^2 e + pi^2) = -2 beta sqrt(m* k).
-  force evaluate(const geometry& g, const pair_coefficients& p, history_type& history,
+  /// F_n = max(0, k_n delta + c_n v_n), c_n = normal_damping sqrt(m* k_n) (fully plastic:
+  /// c_n = m* / (2 dt)); F_t = -k_t xi - tangential_damping sqrt(m* k_t) v_t, capped at
+  /// mu_s F_n; dt is the time step.
+  force evaluate(const geometry& g, const coefficients& c, history_type& history,
                  double dt) const noexcept {
-    if (history.normal_stiffness == 0) history.normal_stiffness = stiffness(g, p);
+    if (history.normal_stiffness == 0) history.normal_stiffness = stiffness(g, c);
     const double kn = history.normal_stiffness;
     const double kt = tangential_stiffness_ratio * kn;
-    const double damping_factor = -2 * p.damping_ratio;  // >= 0
     const double elastic = kn * g.overlap;
-    const double normal =
-        std::max(0.0, elastic + damping_factor * std::sqrt(g.effective_mass * kn) * g.normal_speed);
-    const vec3 tangential_damping =
-        -damping_factor * std::sqrt(g.effective_mass * kt) * g.tangential_velocity;
+    const double normal_dashpot = c.plastic ? g.effective_mass * (0.5 / dt)
+                                            : c.normal_damping * std::sqrt(g.effective_mass * kn);
+    const double normal = std::max(0.0, elastic + normal_dashpot * g.normal_speed);
+    const vec3 tangential_dashpot =
+        -c.tangential_damping * std::sqrt(g.effective_mass * kt) * g.tangential_velocity;
     const vec3 tangential =
-        detail::spring_force(history.spring, g, kt, tangential_damping, p.friction * normal, dt);
+        detail::spring_force(history.spring, g, kt, tangential_dashpot, c.friction * normal);
     return {normal, elastic, tangential};
   }
 
-  double normal_energy(const geometry& g, const pair_coefficients& p) const noexcept {
-    return 0.5 * stiffness(g, p) * g.overlap * g.overlap;
+  double normal_energy(const geometry& g, const coefficients& c) const noexcept {
+    return 0.5 * stiffness(g, c) * g.overlap * g.overlap;
   }
 
-  double tangential_energy(const geometry& g, const pair_coefficients& p,
+  double tangential_energy(const geometry& g, const coefficients& c,
                            const history_type& history) const noexcept {
-    return 0.5 * tangential_stiffness_ratio * stiffness(g, p) *
+    return 0.5 * tangential_stiffness_ratio * stiffness(g, c) *
            history.spring.displacement.squaredNorm();
   }
 };

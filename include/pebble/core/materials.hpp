@@ -12,8 +12,8 @@
 namespace pebble {
 
 /// Bulk elastic properties, SI units. Give exactly one of young_modulus and shear_modulus; the
-/// other follows from E = 2 G (1 + nu). An infinite modulus makes a rigid material, which only
-/// walls may use.
+/// other follows from E = 2 G (1 + nu). For a wall that does not deform, use
+/// materials::add_rigid() (or an infinite modulus): only walls may be rigid.
 struct material {
   double density = 0;                                  ///< kg/m^3, in (0, inf)
   std::optional<double> young_modulus = std::nullopt;  ///< Pa, in (0, inf]
@@ -23,7 +23,9 @@ struct material {
 
 /// What happens when two materials touch.
 struct pair_parameters {
-  double restitution = 0;       ///< normal coefficient of restitution, in (0, 1]
+  /// Normal coefficient of restitution, in [0, 1]: the ratio of rebound to approach speed of a
+  /// normal impact, as achieved (contact laws' damping_rule); 0 is a fully plastic impact.
+  double restitution = 0;
   double friction = 0;          ///< sliding (Coulomb) friction coefficient mu_s, in [0, inf)
   double rolling_friction = 0;  ///< mu_r, in [0, inf); its unit is the rolling model's (docs)
 };
@@ -67,12 +69,16 @@ class materials {
       r.young_modulus = 2 * r.shear_modulus * (1 + r.poisson_ratio);
     }
     entries_.push_back(r);
-    // Re-index the square pair table for the new size.
-    const std::size_t n = entries_.size(), old_n = n - 1;
-    std::vector<std::optional<pair_parameters>> grown(n * n);
-    for (std::size_t a = 0; a < old_n; ++a)
-      for (std::size_t b = 0; b < old_n; ++b) grown[a * n + b] = pairs_[a * old_n + b];
-    pairs_ = std::move(grown);
+    grow_pairs();
+    return material_id{static_cast<std::uint32_t>(entries_.size() - 1)};
+  }
+
+  /// A rigid material (infinite modulus), for walls that do not deform: E* and G* of its pairs
+  /// are the particle material's alone. Walls have no mass, so it needs no density and no
+  /// Poisson ratio; particles may not use it.
+  material_id add_rigid() {
+    entries_.push_back({0, detail::infinity, detail::infinity, 0});
+    grow_pairs();
     return material_id{static_cast<std::uint32_t>(entries_.size() - 1)};
   }
 
@@ -82,7 +88,7 @@ class materials {
     check_id("pair: second material", b);
     const std::string at =
         detail::concat("pair (material #", a.index, ", material #", b.index, ")");
-    detail::require_in_range(at + ".restitution", p.restitution, 0.0, detail::bound::open, 1.0,
+    detail::require_in_range(at + ".restitution", p.restitution, 0.0, detail::bound::closed, 1.0,
                              detail::bound::closed);
     detail::require_non_negative(at + ".friction", p.friction);
     detail::require_non_negative(at + ".rolling_friction", p.rolling_friction);
@@ -110,6 +116,15 @@ class materials {
   }
 
  private:
+  /// Re-indexes the square pair table after a material was added.
+  void grow_pairs() {
+    const std::size_t n = entries_.size(), old_n = n - 1;
+    std::vector<std::optional<pair_parameters>> grown(n * n);
+    for (std::size_t a = 0; a < old_n; ++a)
+      for (std::size_t b = 0; b < old_n; ++b) grown[a * n + b] = pairs_[a * old_n + b];
+    pairs_ = std::move(grown);
+  }
+
   void check_id(const char* what, material_id id) const {
     if (id.index >= size())
       throw invalid_parameter(detail::concat(what, " id = ", id.index,

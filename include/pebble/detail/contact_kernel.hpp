@@ -1,8 +1,8 @@
 #pragma once
 // The arithmetic shared by element-element and element-wall contacts: from the contact frame and
-// the relative velocity to the loads, through the chosen contact law and rolling model.
+// the relative motion to the loads, through the chosen contact law and rolling model.
 #include <pebble/contact/geometry.hpp>
-#include <pebble/core/pair_coefficients.hpp>
+#include <pebble/core/pair_table.hpp>
 #include <pebble/detail/contact_history.hpp>
 #include <pebble/rolling/geometry.hpp>
 
@@ -12,11 +12,21 @@ struct contact_frame {
   vec3 normal;              ///< from i towards j
   double overlap;           ///< delta > 0
   vec3 relative_velocity;   ///< velocity of i's material point at the contact relative to j's
+  /// The same relative velocity during the last drift, the one that moved the positions (read
+  /// only by schemes whose velocities at an evaluation differ from it)
+  vec3 drift_velocity;
   double effective_radius;  ///< R*
   double effective_mass;    ///< m*
   vec3 angular_velocity_i;
   vec3 angular_velocity_j;
   double inverse_inertia_sum;  ///< 1/I_i + 1/I_j about the rolling axis
+};
+
+/// The time step, and the step by which the contact histories advance: equal in a step, zero
+/// when the loads of the current state are only looked at.
+struct load_step {
+  double time_step;
+  double history_step;
 };
 
 struct contact_loads {
@@ -25,17 +35,28 @@ struct contact_loads {
   rolling::torque rolling;  ///< zero when the model is inactive
 };
 
-template <class Contact, class Rolling>
+/// The loads of one contact. The tangential springs advance by the sliding since the last
+/// evaluation: the tangential part of the drift velocity times the history step, so that a
+/// spring follows the positions as the integrator moved them (with SeparateDrift false the
+/// evaluation's own velocities are those that moved the positions).
+template <bool SeparateDrift, class Contact, class Rolling>
 inline contact_loads resolve_contact(const Contact& law, const Rolling& rolling_model,
-                                     const contact_frame& f, const pair_coefficients& p,
+                                     const contact_frame& f,
+                                     const pair_constants<Contact, Rolling>& p,
                                      contact_history<Contact, Rolling>& history,
-                                     double dt) noexcept {
+                                     load_step step) noexcept {
   const double normal_speed = f.relative_velocity.dot(f.normal);
-  const contact::geometry g{f.normal,           f.overlap,
-                            normal_speed,       f.relative_velocity - normal_speed * f.normal,
-                            f.effective_radius, f.effective_mass};
+  const vec3 tangential_velocity = f.relative_velocity - normal_speed * f.normal;
+  vec3 sliding;
+  if constexpr (SeparateDrift)
+    sliding = step.history_step * tangential_part(f.drift_velocity, f.normal);
+  else
+    sliding = step.history_step * tangential_velocity;
+  const contact::geometry g{f.normal,           f.overlap,          normal_speed,
+                            tangential_velocity, sliding,           f.effective_radius,
+                            f.effective_mass};
   contact_loads loads;
-  loads.law = law.evaluate(g, p, history.contact, dt);
+  loads.law = law.evaluate(g, p.contact, history.contact, step.time_step);
   loads.force_on_i = loads.law.tangential - loads.law.normal * f.normal;
   if constexpr (Rolling::active) {
     const rolling::geometry rg{f.normal,
@@ -44,8 +65,9 @@ inline contact_loads resolve_contact(const Contact& law, const Rolling& rolling_
                                loads.law.normal,
                                f.effective_radius,
                                f.inverse_inertia_sum,
-                               dt};
-    loads.rolling = rolling_model.evaluate(rg, p, history.rolling);
+                               step.time_step,
+                               step.history_step};
+    loads.rolling = rolling_model.evaluate(rg, p.rolling, history.rolling);
   }
   return loads;
 }

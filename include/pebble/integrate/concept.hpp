@@ -5,7 +5,9 @@
 //   drift(h)           x += h v, walls follow their prescribed motion
 //   predict(h)         like kick, but to be corrected after the next evaluation (not recorded)
 //   advance(a, d, p)   kick(a), drift(d), predict(p) fused into one pass over the bodies
-//   evaluate_loads()   neighbour check, contact loads at the current state
+//   evaluate_loads(h)  neighbour check, contact loads at the current state; the contact
+//                      histories advance by h, the time since the previous evaluation (the
+//                      springs by the sliding of the last drift)
 //   correct(h)         turns the last predict(h) into a kick with the new loads (recorded)
 // predict and correct exist only when keeps_previous_loads is true.
 #include <concepts>
@@ -19,7 +21,7 @@ struct archetype_system {
   void drift(double) {}
   void predict(double) {}
   void advance(double, double, double) {}
-  void evaluate_loads() {}
+  void evaluate_loads(double) {}
   void correct(double) {}
 };
 

@@ -13,7 +13,7 @@ struct symplectic_euler {
   template <class System>
   static void step(System& s, double dt) {
     s.advance(dt, dt, 0);  // v_{n+1} = v_n + dt a_n, x_{n+1} = x_n + dt v_{n+1}
-    s.evaluate_loads();
+    s.evaluate_loads(dt);  // springs advance by v_{n+1} dt, the drift velocity
   }
 };
 

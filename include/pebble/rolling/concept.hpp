@@ -1,7 +1,6 @@
 #pragma once
 // What a rolling model must provide; check_rolling_model<T>() names each missing member.
 #include <pebble/core/history.hpp>
-#include <pebble/core/pair_coefficients.hpp>
 #include <pebble/rolling/geometry.hpp>
 
 #include <concepts>
@@ -14,17 +13,27 @@ concept HasActiveFlag = requires {
   { T::active } -> std::convertible_to<bool>;
 };
 
+/// The model's own pair constants and how they follow from two materials and their pair
+/// parameters (an empty struct when it has none).
 template <class T>
-concept HasTorque = requires(const T model, const geometry& g, const pair_coefficients& p,
-                             typename T::history_type& h) {
-  { model.evaluate(g, p, h) }
+concept HasCoefficients = requires(const T model, const resolved_material& m,
+                                   const pair_parameters& p) {
+  typename T::coefficients;
+  { model.derive(m, m, p) } -> std::same_as<typename T::coefficients>;
+};
+
+template <class T>
+concept HasTorque = HasCoefficients<T> &&
+    requires(const T model, const geometry& g, const typename T::coefficients& c,
+             typename T::history_type& h) {
+  { model.evaluate(g, c, h) }
   noexcept->std::same_as<torque>;
 };
 
 template <class T>
 concept RollingModel = std::semiregular<T> && requires {
   typename T::history_type;
-} && MirrorableHistory<typename T::history_type> && HasActiveFlag<T> &&
+} && MirrorableHistory<typename T::history_type> && HasActiveFlag<T> && HasCoefficients<T> &&
     (!T::active || HasTorque<T>)&&requires(const T model) {
   { T::name } -> std::convertible_to<std::string_view>;
   model.validate();
@@ -43,10 +52,14 @@ constexpr bool check_rolling_model() {
                   "seen from the other body (re-sorting the bodies may swap a pair's sides)");
   static_assert(HasActiveFlag<T>,
                 "a rolling model needs static constexpr bool active (false compiles it away)");
+  static_assert(HasCoefficients<T>,
+                "a rolling model needs its pair constants: a type `coefficients` (empty if none) "
+                "and coefficients derive(const resolved_material&, const resolved_material&, "
+                "const pair_parameters&) const");
   if constexpr (HasActiveFlag<T>)
     static_assert(!T::active || HasTorque<T>,
                   "an active rolling model needs: torque evaluate(const geometry&, const "
-                  "pair_coefficients&, history_type&) const noexcept");
+                  "coefficients&, history_type&) const noexcept");
   static_assert(
       requires {
         { T::name } -> std::convertible_to<std::string_view>;

@@ -6,7 +6,6 @@
 // within one step, |tau| <= |w_rt| / (2 dt (1/I_i + 1/I_j)). Near rest it then acts like a
 // viscous torque, so a body held on a slope creeps at a speed proportional to dt.
 // docs/physics/rolling.md.
-#include <pebble/core/pair_coefficients.hpp>
 #include <pebble/rolling/geometry.hpp>
 
 #include <algorithm>
@@ -23,11 +22,18 @@ struct constant_torque {
   static constexpr std::string_view name = "constant_torque";
   void validate() const noexcept {}
 
-  torque evaluate(const geometry& g, const pair_coefficients& p, history_type&) const noexcept {
+  /// Per material pair: mu_r of the pair parameters.
+  using coefficients = friction_coefficients;
+  coefficients derive(const resolved_material& a, const resolved_material& b,
+                      const pair_parameters& p) const noexcept {
+    return friction_coefficients::of(a, b, p);
+  }
+
+  torque evaluate(const geometry& g, const coefficients& c, history_type&) const noexcept {
     const vec3 w_rt = relative_rolling_velocity(g);
     const double speed = w_rt.norm();
     if (speed == 0) return {};
-    const double magnitude = p.rolling_friction * g.effective_radius * g.normal_force;
+    const double magnitude = c.rolling_friction * g.effective_radius * g.normal_force;
     double per_speed;  // |tau| / |w_rt|
     if (bounded && g.inverse_inertia_sum > 0) {
       // At most half the torque that would stop w_rt in one step, |w_rt| / (2 dt I_sum): the

@@ -1,5 +1,6 @@
 #pragma once
 // What every rolling model receives and returns.
+#include <pebble/core/materials.hpp>
 #include <pebble/core/vec3.hpp>
 
 namespace pebble::rolling {
@@ -12,6 +13,9 @@ struct geometry {
   double effective_radius;     ///< R* of the element spheres [m]
   double inverse_inertia_sum;  ///< 1/I_i + 1/I_j about the rolling axis (0 for a wall) [1/(kg m^2)]
   double time_step;            ///< dt [s]
+  /// The time by which per-contact histories advance in this evaluation: dt in a step, zero
+  /// when the loads of the current state are only looked at [s].
+  double history_step;
 };
 
 struct torque {
@@ -23,6 +27,16 @@ struct torque {
 inline vec3 relative_rolling_velocity(const geometry& g) noexcept {
   return tangential_part(g.angular_velocity_i - g.angular_velocity_j, g.normal);
 }
+
+/// The pair constants of a model whose only one is the pair's rolling friction mu_r.
+struct friction_coefficients {
+  double rolling_friction = 0;  ///< mu_r, in the model's unit (docs/physics/rolling.md)
+
+  static friction_coefficients of(const resolved_material&, const resolved_material&,
+                                  const pair_parameters& p) noexcept {
+    return {p.rolling_friction};
+  }
+};
 
 /// A model without per-contact state.
 struct no_history {

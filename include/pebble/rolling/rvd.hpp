@@ -3,7 +3,6 @@
 //   tau_i = tau_j = -mu_r F_n R* u,  u = unit tangential part of (w_i + w_j),  mu_r dimensionless.
 // For a wall contact u is the unit tangential part of w_i. Both bodies receive the same torque,
 // so it dissipates but does not conserve angular momentum. docs/physics/rolling.md.
-#include <pebble/core/pair_coefficients.hpp>
 #include <pebble/rolling/geometry.hpp>
 
 #include <string_view>
@@ -16,11 +15,18 @@ struct rvd {
   static constexpr std::string_view name = "rvd";
   void validate() const noexcept {}
 
-  torque evaluate(const geometry& g, const pair_coefficients& p, history_type&) const noexcept {
+  /// Per material pair: mu_r of the pair parameters.
+  using coefficients = friction_coefficients;
+  coefficients derive(const resolved_material& a, const resolved_material& b,
+                      const pair_parameters& p) const noexcept {
+    return friction_coefficients::of(a, b, p);
+  }
+
+  torque evaluate(const geometry& g, const coefficients& c, history_type&) const noexcept {
     const vec3 spin = tangential_part(g.angular_velocity_i + g.angular_velocity_j, g.normal);
     const double speed = spin.norm();
     if (speed == 0) return {};
-    const vec3 t = -p.rolling_friction * g.normal_force * g.effective_radius / speed * spin;
+    const vec3 t = -c.rolling_friction * g.normal_force * g.effective_radius / speed * spin;
     return {t, t};
   }
 };

@@ -3,7 +3,6 @@
 //   tau_i = -mu_r F_n R* (R* w_rt),  tau_j = -tau_i,  mu_r in s/m.
 // The torque grows with the rolling velocity R* |w_rt| and vanishes at rest: it never chatters
 // and cannot hold a heap by itself. docs/physics/rolling.md.
-#include <pebble/core/pair_coefficients.hpp>
 #include <pebble/rolling/geometry.hpp>
 
 #include <string_view>
@@ -16,8 +15,15 @@ struct viscous {
   static constexpr std::string_view name = "viscous";
   void validate() const noexcept {}
 
-  torque evaluate(const geometry& g, const pair_coefficients& p, history_type&) const noexcept {
-    const vec3 on_i = -p.rolling_friction * g.normal_force * g.effective_radius *
+  /// Per material pair: mu_r of the pair parameters.
+  using coefficients = friction_coefficients;
+  coefficients derive(const resolved_material& a, const resolved_material& b,
+                      const pair_parameters& p) const noexcept {
+    return friction_coefficients::of(a, b, p);
+  }
+
+  torque evaluate(const geometry& g, const coefficients& c, history_type&) const noexcept {
+    const vec3 on_i = -c.rolling_friction * g.normal_force * g.effective_radius *
                       g.effective_radius * relative_rolling_velocity(g);
     return {on_i, -on_i};
   }

@@ -107,6 +107,8 @@ struct clump_bodies {
   using orientation_type = typename traits::orientation;
   using inverse_inertia_type = typename traits::inverse_inertia;
   static constexpr bool has_orientation = true;
+  /// Whether the drift velocities are kept apart from the velocities (see drift_velocities).
+  static constexpr bool separate_drift = KeepPreviousLoads;
 
   /// A clump type: its shape and the layout derived from it.
   struct type_record {
@@ -130,6 +132,9 @@ struct clump_bodies {
   std::vector<orientation_type> orientation;
   std::vector<vec3> force, torque;
   [[no_unique_address]] previous_loads<KeepPreviousLoads> previous;
+  /// v and w of the last drift: w = I^-1 L at the half-step momentum in the orientation the
+  /// turn reached (the turn itself keeps L, not w).
+  [[no_unique_address]] drift_velocities<KeepPreviousLoads> drifted;
   std::vector<double> inverse_mass;  ///< a copy of the class's, read in the contact loop
   std::vector<std::uint32_t> material, body_class, element_begin{0};
   // Elements.
@@ -177,7 +182,7 @@ struct clump_bodies {
     orientation.push_back(o);
     angular_momentum.push_back(traits::momentum(o, w, c.inverse_inertia));
     angular_velocity.push_back(w);
-    add_loads(force, torque, previous);
+    add_loads(force, torque, previous, drifted, v, w);
     inverse_mass.push_back(c.inverse_mass);
     material.push_back(c.material);
     body_class.push_back(cls);
@@ -204,7 +209,7 @@ struct clump_bodies {
     }
     state::reorder(old_of_new, position, velocity, angular_momentum, angular_velocity, orientation,
                    inverse_mass, material, body_class);
-    reorder_loads(old_of_new, force, torque, previous);
+    reorder_loads(old_of_new, force, torque, previous, drifted);
     state::reorder(element_old_of_new, element_position, element_radius);
     element_begin.swap(begin);
     for (std::uint32_t b = 0; b < size(); ++b)
@@ -226,6 +231,20 @@ struct clump_bodies {
       element_position[e] = p;
       placed(e, p);
     }
+  }
+
+  /// The velocities that moved the positions in the last drift.
+  const std::vector<vec3>& drift_velocity() const noexcept {
+    if constexpr (separate_drift)
+      return drifted.velocity;
+    else
+      return velocity;
+  }
+  const std::vector<vec3>& drift_angular_velocity() const noexcept {
+    if constexpr (separate_drift)
+      return drifted.angular_velocity;
+    else
+      return angular_velocity;
   }
 
   vec3 angular_velocity_of(std::uint32_t b) const noexcept {
@@ -276,6 +295,10 @@ struct clump_bodies {
     for (std::uint32_t b = r.first; b < r.last; ++b) {
       position[b] += h * velocity[b];
       angular_velocity[b] = angular_velocity_of(b);
+      if constexpr (separate_drift) {
+        drifted.velocity[b] = velocity[b];
+        drifted.angular_velocity[b] = angular_velocity[b];
+      }
       place_elements(b);
     }
   }
@@ -299,10 +322,15 @@ struct clump_bodies {
       const vec3 half = velocity[b] + before * a;
       const vec3 x = position[b] + drift_time * half, v = half + after * a;
       const vec3 l = angular_momentum[b] + after * torque[b];
+      const auto frame = traits::frame_of(orientation[b]);
+      if constexpr (separate_drift) {
+        drifted.velocity[b] = half;
+        drifted.angular_velocity[b] =
+            traits::velocity_in(frame, angular_momentum[b], inverse_inertia(b));
+      }
       position[b] = x;
       velocity[b] = v;
       angular_momentum[b] = l;
-      const auto frame = traits::frame_of(orientation[b]);
       angular_velocity[b] = traits::velocity_in(frame, l, inverse_inertia(b));
       place_elements(b, x, frame, [&](std::uint32_t e, const vec3& placed) {
         largest = std::max(largest, (placed - reference[e]).squaredNorm());

@@ -21,23 +21,40 @@ struct previous_loads {
 template <>
 struct previous_loads<false> {};
 
-/// Re-stores the loads (and the previous ones, if kept) in the order old_of_new.
+/// The velocities of the last drift, kept only by integrators that predict the velocities at
+/// which loads are evaluated (those that keep the previous loads): the contact springs advance
+/// with the velocities that moved the positions, not the predicted ones. Other integrators
+/// drift with the velocities they evaluate at.
+template <bool Keep>
+struct drift_velocities {
+  std::vector<vec3> velocity, angular_velocity;
+};
+template <>
+struct drift_velocities<false> {};
+
+/// Re-stores the loads (and the previous ones and the drift velocities, if kept) in the order
+/// old_of_new.
 template <bool Keep>
 void reorder_loads(const std::vector<std::uint32_t>& old_of_new, std::vector<vec3>& force,
-                   std::vector<vec3>& torque, previous_loads<Keep>& previous) {
+                   std::vector<vec3>& torque, previous_loads<Keep>& previous,
+                   drift_velocities<Keep>& drifted) {
   reorder(old_of_new, force, torque);
-  if constexpr (Keep) reorder(old_of_new, previous.force, previous.torque);
+  if constexpr (Keep)
+    reorder(old_of_new, previous.force, previous.torque, drifted.velocity, drifted.angular_velocity);
 }
 
-/// A new body's loads start at zero.
+/// A new body's loads start at zero; its drift velocities are its velocities.
 template <bool Keep>
 void add_loads(std::vector<vec3>& force, std::vector<vec3>& torque,
-               previous_loads<Keep>& previous) {
+               previous_loads<Keep>& previous, drift_velocities<Keep>& drifted, const vec3& v,
+               const vec3& w) {
   force.push_back(vec3::Zero());
   torque.push_back(vec3::Zero());
   if constexpr (Keep) {
     previous.force.push_back(vec3::Zero());
     previous.torque.push_back(vec3::Zero());
+    drifted.velocity.push_back(v);
+    drifted.angular_velocity.push_back(w);
   }
 }
 
@@ -64,10 +81,13 @@ struct sphere_bodies {
   std::vector<vec3> position, velocity, angular_velocity;
   std::vector<vec3> force, torque;  ///< contact loads of the last evaluation (gravity excluded)
   [[no_unique_address]] previous_loads<KeepPreviousLoads> previous;
+  [[no_unique_address]] drift_velocities<KeepPreviousLoads> drifted;
   std::vector<double> radius, inverse_mass, inverse_inertia;
   std::vector<std::uint32_t> material;
 
   static constexpr bool has_orientation = false;
+  /// Whether the drift velocities are kept apart from the velocities (see drift_velocities).
+  static constexpr bool separate_drift = KeepPreviousLoads;
 
   std::size_t size() const noexcept { return position.size(); }
   index_range all() const noexcept { return {0, static_cast<std::uint32_t>(size())}; }
@@ -77,7 +97,7 @@ struct sphere_bodies {
     position.push_back(x);
     velocity.push_back(v);
     angular_velocity.push_back(w);
-    add_loads(force, torque, previous);
+    add_loads(force, torque, previous, drifted, v, w);
     radius.push_back(r);
     inverse_mass.push_back(1 / mass);
     inverse_inertia.push_back(1 / inertia);
@@ -90,7 +110,7 @@ struct sphere_bodies {
                std::vector<std::uint32_t>& element_old_of_new) {
     state::reorder(old_of_new, position, velocity, angular_velocity, radius, inverse_mass,
                    inverse_inertia, material);
-    reorder_loads(old_of_new, force, torque, previous);
+    reorder_loads(old_of_new, force, torque, previous, drifted);
     element_old_of_new = old_of_new;
   }
 
@@ -108,6 +128,20 @@ struct sphere_bodies {
 
   double mass(std::uint32_t b) const noexcept { return 1 / inverse_mass[b]; }
   double moment_of_inertia(std::uint32_t b) const noexcept { return 1 / inverse_inertia[b]; }
+
+  /// The velocities that moved the positions in the last drift.
+  const std::vector<vec3>& drift_velocity() const noexcept {
+    if constexpr (separate_drift)
+      return drifted.velocity;
+    else
+      return velocity;
+  }
+  const std::vector<vec3>& drift_angular_velocity() const noexcept {
+    if constexpr (separate_drift)
+      return drifted.angular_velocity;
+    else
+      return angular_velocity;
+  }
 
   const vec3& angular_velocity_of(std::uint32_t b) const noexcept { return angular_velocity[b]; }
   void refresh_angular_velocities() noexcept {}  // w is the state itself
@@ -142,7 +176,13 @@ struct sphere_bodies {
   }
 
   void drift(double h, index_range r) noexcept {
-    for (std::uint32_t i = r.first; i < r.last; ++i) position[i] += h * velocity[i];
+    for (std::uint32_t i = r.first; i < r.last; ++i) {
+      position[i] += h * velocity[i];
+      if constexpr (separate_drift) {
+        drifted.velocity[i] = velocity[i];
+        drifted.angular_velocity[i] = angular_velocity[i];
+      }
+    }
   }
 
   /// What advance() learnt on its pass: the largest squared displacement from `reference` and
@@ -170,7 +210,14 @@ struct sphere_bodies {
       const vec3 v = velocity[i] + before * a;
       position[i] += drift_time * v;
       velocity[i] = v + after * a;
-      angular_velocity[i] += spin_time * inverse_inertia[i] * torque[i];
+      if constexpr (separate_drift) {
+        const vec3 alpha = inverse_inertia[i] * torque[i];
+        drifted.velocity[i] = v;
+        drifted.angular_velocity[i] = angular_velocity[i] + before * alpha;
+        angular_velocity[i] += spin_time * alpha;
+      } else {
+        angular_velocity[i] += spin_time * inverse_inertia[i] * torque[i];
+      }
       largest = std::max(largest, (position[i] - reference[i]).squaredNorm());
       checksum += velocity[i].sum() + angular_velocity[i].sum();
     }

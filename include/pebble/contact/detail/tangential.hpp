@@ -1,7 +1,7 @@
 #pragma once
 // The tangential spring update shared by every contact law with sliding friction: frame
 // rotation, increment and the Coulomb cap that keeps the spring consistent with the capped
-// force (PHYSICS.md, "Tangential force").
+// force (docs/physics/contact.md, "Tangential force").
 #include <pebble/contact/geometry.hpp>
 
 #include <cmath>
@@ -27,21 +27,21 @@ inline void rotate_into_tangent_plane(vec3& xi, const vec3& n) noexcept {
   }
 }
 
-/// Advances the spring by v_t dt and returns F_t = -stiffness xi + damping, capped at
+/// Advances the spring by the sliding since the last evaluation and returns F_t = -stiffness xi + damping, capped at
 /// friction_limit = mu_s F_n. When capped, xi is reset so that the spring alone carries the
 /// capped force, xi = -F_t / stiffness: the spring then holds the elastic displacement of a
 /// fully mobilised contact, in the direction that resists sliding.
 ///
 /// Resetting to the capped force minus its damping part (LAMMPS' granular pair styles, and the
-/// first reading of PHYSICS.md) stores a spring that points the wrong way whenever the damping
+/// founding physics notes) stores a spring that points the wrong way whenever the damping
 /// alone exceeds the friction limit, as it does at first touch in any fast oblique impact; when
 /// the stiffness then grows with the overlap, that spring pushes the body along its sliding
 /// direction. docs/physics/contact.md gives the measured consequence.
 inline vec3 spring_force(tangential_spring& spring, const geometry& g, double stiffness,
-                         const vec3& damping, double friction_limit, double dt) noexcept {
+                         const vec3& damping, double friction_limit) noexcept {
   vec3& xi = spring.displacement;
   rotate_into_tangent_plane(xi, g.normal);
-  xi += g.tangential_velocity * dt;
+  xi += g.tangential_increment;
   vec3 f = damping - stiffness * xi;
   const double f2 = f.squaredNorm();
   if (f2 > friction_limit * friction_limit) {

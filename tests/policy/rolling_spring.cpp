@@ -1,0 +1,46 @@
+// A rolling model added as docs/adding-a-policy.md says (one header, nothing else edited) runs in
+// a simulator: a sphere spinning on a frictionless rigid plane about a horizontal axis swings
+// back and forth on the rolling spring, I theta'' = -k_r theta with k_r = ratio E* R^3 (R* = R
+// against a plane), so w(t) = w0 cos(W t), W = sqrt(k_r / I).
+#include <pebble/pebble.hpp>
+
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <policy/rolling_spring.hpp>
+#include <support/bundle.hpp>
+
+using namespace pebble;
+
+TEST_CASE("a rolling model with its own stiffness and history, added without core edits") {
+  static_assert(rolling::RollingModel<rolling::spring>);
+  materials mats;
+  const auto glass = mats.add({.density = 2500, .shear_modulus = 8.31e7, .poisson_ratio = 0.3});
+  const auto rigid = mats.add_rigid();
+  mats.pair(glass, glass, {.restitution = 0.5});
+  mats.pair(glass, rigid, {.restitution = 0.5, .friction = 0, .rolling_friction = 100});
+  const double r = 0.005, w0 = 1.0, ratio = 0.01;
+  simulation<test::bundle<contact::hertz_mindlin, rolling::spring>> sim(
+      mats, {}, rolling::spring{.stiffness_ratio = ratio});
+  sim.add_wall(wall::plane{{0, 0, 0}, {0, 0, 1}}, rigid);
+  const double mass = 2500 * 4.0 / 3.0 * M_PI * r * r * r, inertia = 0.4 * mass * r * r;
+  const double e_star = mats[glass].young_modulus / (1 - 0.09);
+  // Resting at its static overlap under gravity, spinning about x.
+  const double rest = std::pow(3 * mass * 9.81 / (4 * e_star * std::sqrt(r)), 2.0 / 3.0);
+  sim.add(shape::sphere{r}, glass, {0, 0, r - rest}, vec3::Zero(), {w0, 0, 0});
+  sim.gravity({0, 0, -9.81});
+  const double omega = std::sqrt(ratio * e_star * r * r * r / inertia);
+  const double period = 2 * M_PI / omega;
+  const int steps = 2000;
+  sim.time_step(period / steps);
+  sim.on_warning([](const std::string&) {});
+  CHECK(sim.pairs()(glass, rigid).rolling.modulus == doctest::Approx(ratio * e_star));
+  double largest_error = 0;
+  for (int k = 1; k <= steps; ++k) {
+    sim.step();
+    largest_error = std::max(largest_error, std::abs(sim.angular_velocity(0).x() -
+                                                     w0 * std::cos(omega * sim.time())));
+  }
+  CHECK(largest_error < 2e-3 * w0);
+  CHECK(sim.angular_velocity(0).x() == doctest::Approx(w0).epsilon(2e-3));  // a whole period
+}
