@@ -92,3 +92,8 @@ endforeach()
 add_library(test_headers_alone OBJECT ${header_sources})
 target_link_libraries(test_headers_alone PRIVATE pebble::pebble)
 pebble_strict_warnings(test_headers_alone)
+add_test(NAME policy_doc_matches
+         COMMAND ${CMAKE_COMMAND} -DHEADER=${CMAKE_CURRENT_SOURCE_DIR}/policy/rolling_spring.hpp
+                 -DDOC=${PROJECT_SOURCE_DIR}/docs/adding-a-policy.md
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/policy/doc_matches.cmake)
+set_tests_properties(policy_doc_matches PROPERTIES LABELS static)

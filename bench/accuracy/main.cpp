@@ -33,7 +33,6 @@
 #include <support/shaped_bed.hpp>
 #include <support/top_run.hpp>
 #include <vector>
-#include <vector>
 
 namespace {
 
@@ -136,8 +135,7 @@ void oblique_curve(std::ofstream& csv) {
   const double r = 0.005, mu = 0.2, e = 0.5, vn = 1, vt = 3, young = 7e10;
   materials mats;
   const auto glass = mats.add({.density = 2500, .young_modulus = young, .poisson_ratio = 0.25});
-  const auto rigid =
-      mats.add_rigid();
+  const auto rigid = mats.add_rigid();
   mats.pair(glass, glass, {.restitution = e, .friction = mu});
   mats.pair(glass, rigid, {.restitution = e, .friction = mu});
   const double mass = 2500 * 4.0 / 3.0 * M_PI * r * r * r, e_star = young / (1 - 0.0625);
@@ -262,7 +260,8 @@ double flank_angle(const Sim& sim, const vec3& axis_point, double r) {
     const vec3& x = sim.position(i);
     const double ring = std::hypot(x.x() - axis_point.x(), x.y() - axis_point.y()) / (2 * r);
     if (ring < static_cast<double>(top.size()))
-      top[static_cast<std::size_t>(ring)] = std::max(top[static_cast<std::size_t>(ring)], x.z() + r);
+      top[static_cast<std::size_t>(ring)] =
+          std::max(top[static_cast<std::size_t>(ring)], x.z() + r);
   }
   double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
   for (std::size_t k = 0; k < top.size(); ++k)

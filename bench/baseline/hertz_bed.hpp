@@ -124,7 +124,8 @@ class hertz_baseline {
       spring -= along * n;
       const double share = along * along / before;
       if (share < 1e-4) {
-        spring *= 1 + share * (1.0 / 2 + share * (3.0 / 8 + share * (5.0 / 16 + share * (35.0 / 128))));
+        spring *=
+            1 + share * (1.0 / 2 + share * (3.0 / 8 + share * (5.0 / 16 + share * (35.0 / 128))));
       } else {
         const double after = spring.squaredNorm();
         if (after > 0) spring *= std::sqrt(before / after);
@@ -167,11 +168,10 @@ class hertz_baseline {
         const vec3 nrm = d * (reach * mass_sum * q);
         const vec3 arm_i = (ri - 0.5 * overlap) * nrm, arm_j = arm_i - d;
         const vec3 v_rel = (vi + wi.cross(arm_i)) - (v_[j] + w_[j].cross(arm_j));
-        const vec3 v_drift =
-            (vdi + wdi.cross(arm_i)) - (v_drift_[j] + w_drift_[j].cross(arm_j));
-        const vec3 force = hertz_mindlin(nrm, overlap, v_rel, v_drift, h,
-                                         ri * r_[j] * dist * mass_sum * q, dist * reach * q, pp_,
-                                         spring_[s]);
+        const vec3 v_drift = (vdi + wdi.cross(arm_i)) - (v_drift_[j] + w_drift_[j].cross(arm_j));
+        const vec3 force =
+            hertz_mindlin(nrm, overlap, v_rel, v_drift, h, ri * r_[j] * dist * mass_sum * q,
+                          dist * reach * q, pp_, spring_[s]);
         fi += force;
         ti += arm_i.cross(force);
         f_[j] -= force;

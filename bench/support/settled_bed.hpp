@@ -73,10 +73,9 @@ hertz_baseline baseline_for(const bed& b, const bed_materials& m, const Sim& sim
                                                  {{b.box, 0, 0}, {-1, 0, 0}},
                                                  {{0, 0, 0}, {0, 1, 0}},
                                                  {{0, b.box, 0}, {0, -1, 0}}};
-  return hertz_baseline(b.position, b.radius, 2500,
-                        hertz_baseline::constants_of(pp.contact),
-                        hertz_baseline::constants_of(pw.contact),
-                        walls, sim.gravity(), sim.time_step(), sim.skin());
+  return hertz_baseline(b.position, b.radius, 2500, hertz_baseline::constants_of(pp.contact),
+                        hertz_baseline::constants_of(pw.contact), walls, sim.gravity(),
+                        sim.time_step(), sim.skin());
 }
 
 inline bed settle_bed(std::size_t n) {

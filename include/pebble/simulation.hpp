@@ -4,11 +4,11 @@
 // element has moved more than half the skin), zero loads, element-element contacts, element-wall
 // contacts, each through the bundle's contact law and rolling model.
 #include <pebble/config.hpp>
+#include <pebble/core/effective_moduli.hpp>
 #include <pebble/core/error.hpp>
 #include <pebble/core/index_range.hpp>
 #include <pebble/core/inline.hpp>
 #include <pebble/core/materials.hpp>
-#include <pebble/core/effective_moduli.hpp>
 #include <pebble/core/pair_table.hpp>
 #include <pebble/core/time_step.hpp>
 #include <pebble/detail/config_check.hpp>
@@ -36,12 +36,12 @@
 
 namespace pebble {
 
-/// One touching contact, as for_each_contact reports it.
+/// One touching contact, as for_each_contact reports it: particles by the index `add` returned.
 struct contact_view {
   static constexpr std::uint32_t wall = detail::contact_record::wall;
-  std::uint32_t body_i;
-  std::uint32_t body_j;  ///< `wall` for a wall contact
-  double overlap;
+  std::uint32_t particle_i;
+  std::uint32_t particle_j;  ///< `wall` for a wall contact
+  double overlap;            ///< [m]
 };
 
 template <class Config>
@@ -196,10 +196,11 @@ class simulation {
   /// Largest thread count threads() accepts.
   static constexpr unsigned max_threads = 256;
 
-  /// Runs the steps on n threads (default 1: no thread is started). Every pass of a step is
-  /// split: the bodies evenly, the neighbour-list rows by their candidate count, with the wall
-  /// contacts on the last thread; each thread sums its contact loads into its own arrays, which
-  /// are then added up per body. Results equal the single-threaded ones up to the order of
+  /// Runs the steps on n threads (default 1: no thread is started). The body passes split the
+  /// bodies evenly; the contact pass gives each thread a range of bodies, split where the
+  /// measured contact time is shared evenly, with the neighbour-list rows and wall contacts of
+  /// their elements. Loads on a later thread's bodies are spilled and added by the next body
+  /// pass (docs/design.md, "Threads"). Results equal the single-threaded ones up to the order of
   /// floating-point additions. Throws invalid_parameter for n outside [1, max_threads].
   void threads(unsigned n) {
     if (n < 1 || n > max_threads)
@@ -250,13 +251,12 @@ class simulation {
         if (j == none) continue;
         const double mj = bodies_.mass(bodies_.body_of(j));
         const double r = radius[i] * radius[j] / (radius[i] + radius[j]);
-        t = std::min(t, undamped_hertz_impact(young(a, b), r, mi * mj / (mi + mj), speed)
-                            .contact_time);
+        t = std::min(
+            t, undamped_hertz_impact(young(a, b), r, mi * mj / (mi + mj), speed).contact_time);
       }
       walls_.for_each_set([&](const auto& set) {
         for (std::uint32_t wm : set.material)
-          t = std::min(
-              t, undamped_hertz_impact(young(a, wm), radius[i], mi, speed).contact_time);
+          t = std::min(t, undamped_hertz_impact(young(a, wm), radius[i], mi, speed).contact_time);
       });
     }
     return t;
@@ -1017,21 +1017,29 @@ class simulation {
         const vec3 arm_i = element_arm(xi, centre_i, ri, overlap, n);
         const vec3 arm_j = partner_arm(centre_i, arm_i, d, bj);
         const vec3& wj = bodies_.angular_velocity[bj];
-        detail::contact_frame frame{n,
-                                    overlap,
-                                    (vi + wi.cross(arm_i)) - (bodies_.velocity[bj] + wj.cross(arm_j)),
-                                    vec3{},
-                                    ri * r[ej] * distance * mass_sum * reciprocal,
-                                    distance * reach * reciprocal,
-                                    wi,
-                                    wj,
-                                    inv_ii + bodies_.rolling_inverse_inertia(bj)};
-        if constexpr (separate_drift)
+        detail::contact_frame frame{
+            n,
+            overlap,
+            (vi + wi.cross(arm_i)) - (bodies_.velocity[bj] + wj.cross(arm_j)),
+            vec3{},
+            ri * r[ej] * distance * mass_sum * reciprocal,
+            distance * reach * reciprocal,
+            wi,
+            wj,
+            vec3{},
+            vec3{},
+            inv_ii + bodies_.rolling_inverse_inertia(bj)};
+        if constexpr (separate_drift) {
+          const vec3& drift_wj = drift_w[bj];
           frame.drift_velocity =
-              (drift_vi + drift_wi.cross(arm_i)) - (drift_v[bj] + drift_w[bj].cross(arm_j));
+              (drift_vi + drift_wi.cross(arm_i)) - (drift_v[bj] + drift_wj.cross(arm_j));
+          frame.drift_angular_velocity_i = drift_wi;
+          frame.drift_angular_velocity_j = drift_wj;
+        }
         const pair_entry& p = pairs_of_i[bodies_.material[bj]];
         history_type copy;
-        history_type& history = Commit ? pair_list_.history(slot) : (copy = pair_list_.history(slot));
+        history_type& history =
+            Commit ? pair_list_.history(slot) : (copy = pair_list_.history(slot));
         const detail::contact_loads loads =
             detail::resolve_contact<separate_drift>(contact_, rolling_, frame, p, history, step);
         force_i += loads.force_on_i;
@@ -1075,8 +1083,8 @@ class simulation {
   }
 
   template <bool Commit, class Set>
-  PEBBLE_HOT void evaluate_walls(Set& set, const load_target& out, work_share& share,
-                                 unsigned lane, detail::load_step step) {
+  PEBBLE_HOT void evaluate_walls(Set& set, const load_target& out, work_share& share, unsigned lane,
+                                 detail::load_step step) {
     const auto& x = bodies_.element_positions();
     const auto& r = bodies_.element_radii();
     [[maybe_unused]] const auto& drift_v = bodies_.drift_velocity();
@@ -1109,9 +1117,13 @@ class simulation {
                                     bodies_.mass(b),
                                     wb,
                                     wall_spin,
+                                    vec3{},
+                                    wall_spin,
                                     bodies_.rolling_inverse_inertia(b)};
-        if constexpr (separate_drift)
+        if constexpr (separate_drift) {
           frame.drift_velocity = drift_v[b] + drift_w[b].cross(arm) - wall_velocity;
+          frame.drift_angular_velocity_i = drift_w[b];
+        }
         const pair_entry& p = pairs_(bodies_.material[b], set.material[w]);
         history_type copy;
         history_type& history = Commit ? candidates.history(k) : (copy = candidates.history(k));
@@ -1160,9 +1172,13 @@ class simulation {
           const double overlap = r[e] - set.walls[w].signed_distance(x[e]);
           if (overlap <= 0) continue;
           const std::uint32_t b = bodies_.body_of(e);
-          const contact::geometry g{
-              -set.walls[w].normal_at(x[e]), overlap, 0, vec3::Zero(), vec3::Zero(), r[e],
-              bodies_.mass(b)};
+          const contact::geometry g{-set.walls[w].normal_at(x[e]),
+                                    overlap,
+                                    0,
+                                    vec3::Zero(),
+                                    vec3::Zero(),
+                                    r[e],
+                                    bodies_.mass(b)};
           f(g, pairs_(bodies_.material[b], set.material[w]), set.candidates[w].history(k), b,
             contact_view::wall);
         }
@@ -1202,7 +1218,7 @@ class simulation {
   std::uint64_t list_builds_ = 0;
   bool lists_stale_ = true;
   bool loads_stale_ = true;
-  bool ledger_stale_ = true;  ///< the ledger restarts at the next step
+  bool ledger_stale_ = true;     ///< the ledger restarts at the next step
   bool spills_pending_ = false;  ///< the last contact pass's spills are not yet added
   bool step_checked_ = false;
 };

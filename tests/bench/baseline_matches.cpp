@@ -41,10 +41,9 @@ TEST_CASE("the hand-written Hertz-Mindlin baseline reproduces the composed simul
   sim.sort_interval(0);  // the baseline keeps the bodies in the order they were given
   const auto& pp = sim.pairs()(m.glass.index, m.glass.index);
   const auto& pw = sim.pairs()(m.glass.index, m.steel.index);
-  bench::hertz_baseline base(
-      x, r, 2500, bench::hertz_baseline::constants_of(pp.contact),
-      bench::hertz_baseline::constants_of(pw.contact), walls, sim.gravity(),
-      sim.time_step(), sim.skin());
+  bench::hertz_baseline base(x, r, 2500, bench::hertz_baseline::constants_of(pp.contact),
+                             bench::hertz_baseline::constants_of(pw.contact), walls, sim.gravity(),
+                             sim.time_step(), sim.skin());
   std::size_t touching_steps = 0;
   int first_difference = -1;
   for (int k = 1; k <= 12000 && first_difference < 0; ++k) {

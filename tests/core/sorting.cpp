@@ -39,7 +39,7 @@ template <class Sim>
 std::set<std::pair<std::uint32_t, std::uint32_t>> touching(const Sim& sim) {
   std::set<std::pair<std::uint32_t, std::uint32_t>> out;
   sim.for_each_contact([&](const contact_view& c) {  // a pair's sides follow the storage order
-    out.emplace(std::min(c.body_i, c.body_j), std::max(c.body_i, c.body_j));
+    out.emplace(std::min(c.particle_i, c.particle_j), std::max(c.particle_i, c.particle_j));
   });
   return out;
 }
@@ -49,13 +49,14 @@ std::set<std::pair<std::uint32_t, std::uint32_t>> touching(const Sim& sim) {
 TEST_CASE_TEMPLATE("sorting the bodies changes no particle's motion", Shape, shape::sphere,
                    shape::axisymmetric_clump, shape::clump) {
   // Spheres are compared from the start, when 600 contacts press the lattice apart; clumps,
-  // whose lattice is looser, once they have fallen into a heap of some 200 contacts. The copy
-  // is sorted at its next list build, with every one of those contacts live, and every 20 steps
-  // after that.
+  // whose lattice is looser, once they have fallen into a heap of more than 100 contacts, while
+  // it still moves. The copy is sorted at its next list build, with every one of those contacts
+  // live, and every 20 steps after that.
   const test::glass_and_wall m;
   auto kept = wide_box<Shape>(m, 0);
-  const int settling = std::is_same_v<Shape, shape::sphere> ? 0 : 20000;
-  for (int k = 0; k < settling; ++k) kept.step();
+  while (touching(kept).size() <= 100 && kept.steps() < 30000) kept.run(500 * kept.time_step());
+  // A heap at rest rebuilds its lists rarely: a thin skin makes the creep rebuild them.
+  if (!std::is_same_v<Shape, shape::sphere>) kept.skin(0.02 * kept.skin());
   kept.update_loads();
   REQUIRE(touching(kept).size() > 100);
   // Sorted on one thread, and on two (whose shares are split again after every sort).

@@ -15,8 +15,8 @@ struct spring {
   double stiffness_ratio = 0.1;  ///< k_r / (E* R*^3), dimensionless
 
   struct history_type {
-    vec3 rotation = vec3::Zero();                               ///< theta [rad]
-    void mirror() noexcept { rotation = -rotation; }            ///< j's view turns the other way
+    vec3 rotation = vec3::Zero();                     ///< theta [rad]
+    void mirror() noexcept { rotation = -rotation; }  ///< j's view turns the other way
   };
   static constexpr bool active = true;
   static constexpr std::string_view name = "spring";
@@ -35,8 +35,7 @@ struct spring {
   }
 
   torque evaluate(const geometry& g, const coefficients& c, history_type& h) const noexcept {
-    h.rotation = tangential_part(h.rotation, g.normal) +
-                 g.history_step * relative_rolling_velocity(g);
+    h.rotation = tangential_part(h.rotation, g.normal) + g.history_step * relative_rolling_drift(g);
     const double r = g.effective_radius, stiffness = c.modulus * r * r * r;
     vec3 on_i = -stiffness * h.rotation;
     const double limit = c.rolling_friction * r * g.normal_force;

@@ -47,7 +47,9 @@ TEST_CASE("stiff contacts: binary Hertz impacts up to E = 1e11 Pa at 0.2 T_R") {
     const double guess = undamped_hertz_impact(e_star, radius / 2, m_star, v).contact_time;
     const auto ref = test::reference_impact(test::hertz_normal_law(e_star, radius / 2, m_star, 0.5),
                                             m_star, v, guess);
-    const auto got = test::run_impact<hertz>({}, s.mats, s.body, std::nullopt, v, 0.2 * rayleigh);
+    // The reference integrates EDEM's damping formula, which the law then takes literally.
+    const auto got = test::run_impact<hertz>({.damping = contact::damping_rule::edem_formula},
+                                             s.mats, s.body, std::nullopt, v, 0.2 * rayleigh);
     MESSAGE("E = ", young, ": ", ref.contact_time / (0.2 * rayleigh), " steps per contact");
     CHECK(got.contact_time == doctest::Approx(ref.contact_time).epsilon(0.02));
     CHECK(got.max_overlap == doctest::Approx(ref.max_overlap).epsilon(0.02));
@@ -72,12 +74,13 @@ TEST_CASE("fast impacts: a glass sphere onto a steel plane at 50 m/s") {
   // The contact is 2.2 times shorter than at 1 m/s: at 0.2 T_R it spans few steps, the outcome
   // is coarse but bounded (tolerances 5 % on overlap, 0.03 on e); a step from the contact time
   // at the impact speed (hertz_contact_time / 200) restores 0.5 %.
-  const auto coarse = test::run_impact<hertz>({}, mats, glass, steel, v, 0.2 * rayleigh);
+  const contact::hertz_mindlin edem{.damping = contact::damping_rule::edem_formula};  // as ref
+  const auto coarse = test::run_impact<hertz>(edem, mats, glass, steel, v, 0.2 * rayleigh);
   MESSAGE("at 0.2 T_R: peak overlap ", coarse.max_overlap / ref.max_overlap - 1, " off, e ",
           coarse.restitution, " against ", ref.restitution);
   CHECK(coarse.max_overlap == doctest::Approx(ref.max_overlap).epsilon(0.05));
   CHECK(std::abs(coarse.restitution - ref.restitution) < 0.03);
-  const auto fine = test::run_impact<hertz>({}, mats, glass, steel, v, ref.contact_time / 200);
+  const auto fine = test::run_impact<hertz>(edem, mats, glass, steel, v, ref.contact_time / 200);
   CHECK(fine.max_overlap == doctest::Approx(ref.max_overlap).epsilon(0.005));
   CHECK(fine.contact_time == doctest::Approx(ref.contact_time).epsilon(0.005));
   CHECK(std::abs(fine.restitution - ref.restitution) < 1e-3);

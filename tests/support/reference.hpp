@@ -2,8 +2,6 @@
 // Reference solutions computed independently of the library: the normal impact of two bodies
 // under a damped, clamped normal law, integrated by classical Runge-Kutta at a step far below
 // the library's, with the end of contact located by linear interpolation inside the last step.
-#include <cmath>
-
 #include <algorithm>
 #include <cmath>
 

@@ -44,8 +44,7 @@ TEST_CASE("bouncing ball: apex heights (h - r) e^(2k) + r") {
   const double r = 0.005, h0 = 0.1, e = 0.8, g = 9.81, density = 2500;
   materials mats;
   const auto glass = mats.add({.density = density, .young_modulus = 7e10, .poisson_ratio = 0.25});
-  const auto rigid =
-      mats.add_rigid();
+  const auto rigid = mats.add_rigid();
   mats.pair(glass, glass, {.restitution = e});
   mats.pair(glass, rigid, {.restitution = e});
   simulation<test::bundle<>> sim(mats);

@@ -130,9 +130,9 @@ TEST_CASE_TEMPLATE("the requested restitution is the achieved one, e = 0 ... 1",
     for (bool on_wall : {true, false}) {
       CAPTURE(e);
       CAPTURE(on_wall);
-      const double guess = on_wall ? undamped_hertz_impact(e_star, r, mass, v).contact_time
-                                   : undamped_hertz_impact(e_star / 2, r / 2, mass / 2, v)
-                                         .contact_time;
+      const double guess = on_wall
+                               ? undamped_hertz_impact(e_star, r, mass, v).contact_time
+                               : undamped_hertz_impact(e_star / 2, r / 2, mass / 2, v).contact_time;
       const auto hertz = impact<test::bundle<contact::hertz_mindlin, rolling::none, Integrator>>(
           {}, m, on_wall, v, guess, 4000);
       CHECK(std::abs(hertz.restitution - e) <= 1e-3);

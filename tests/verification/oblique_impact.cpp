@@ -8,7 +8,6 @@
 #include <cmath>
 #include <support/bundle.hpp>
 #include <support/impact.hpp>
-#include <support/reference.hpp>
 
 namespace {
 
@@ -21,8 +20,7 @@ TEST_CASE_TEMPLATE("oblique impact in gross sliding: rebound spin and tangential
   const double r = 0.005, density = 2500, mu = 0.2, e = 0.5, vn = 1.0, vt = 3.0;
   materials mats;
   const auto glass = mats.add({.density = density, .young_modulus = 7e10, .poisson_ratio = 0.25});
-  const auto rigid =
-      mats.add_rigid();
+  const auto rigid = mats.add_rigid();
   mats.pair(glass, glass, {.restitution = e, .friction = mu});
   mats.pair(glass, rigid, {.restitution = e, .friction = mu});
   // Gross sliding throughout needs vt > 7/2 mu (1 + e) vn.
@@ -31,25 +29,21 @@ TEST_CASE_TEMPLATE("oblique impact in gross sliding: rebound spin and tangential
   const double mass = density * 4.0 / 3.0 * M_PI * r * r * r;
   const double e_star = 1 / ((1 - 0.0625) / 7e10);
   const double hookean_k = 1e7;
-  double achieved = 0, contact_time = 0;
+  // The default damping rule achieves the requested restitution (normal_impact.cpp).
+  const double achieved = e;
+  double contact_time = 0;
   Contact law{};
   if constexpr (std::is_same_v<Contact, contact::hookean>) {
     law = contact::hookean{.normal_stiffness = hookean_k};
     contact_time = M_PI / std::sqrt(hookean_k / mass);
-    achieved =
-        test::reference_impact(test::hookean_normal_law(hookean_k, mass, e), mass, vn, contact_time)
-            .restitution;
   } else {
     contact_time = undamped_hertz_impact(e_star, r, mass, vn).contact_time;
-    achieved =
-        test::reference_impact(test::hertz_normal_law(e_star, r, mass, e), mass, vn, contact_time)
-            .restitution;
   }
 
   const auto [v, w] = test::run_oblique<test::bundle<Contact>>(law, mats, glass, rigid, vn, vt,
                                                                contact_time / 4000);
   const double normal_impulse = mass * (1 + achieved) * vn;
-  // The normal rebound is the reference's; the tangential change is mu times the normal impulse.
+  // The normal rebound is e vn; the tangential change is mu times the normal impulse.
   CHECK(v.z() == doctest::Approx(achieved * vn).epsilon(1e-3));
   CHECK(v.x() == doctest::Approx(vt - mu * normal_impulse / mass).epsilon(0.01));
   // Spin: mu J_n R / I = 5/2 mu (1 + e) vn / R, about +y for motion along +x.

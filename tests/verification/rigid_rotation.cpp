@@ -153,8 +153,7 @@ namespace {
 double bounce_energy_error(double f) {
   materials mats;
   const auto glass = mats.add({.density = 2500, .young_modulus = 5e8, .poisson_ratio = 0.3});
-  const auto rigid =
-      mats.add_rigid();
+  const auto rigid = mats.add_rigid();
   mats.pair(glass, glass, {.restitution = 1});
   mats.pair(glass, rigid, {.restitution = 1, .friction = 0});
   simulation<test::shaped<shape::clump>> sim(mats);

@@ -61,11 +61,11 @@ outcome run(double steps_per_period) {
            0.5 * inertia * sim.angular_velocity(0).squaredNorm() + tangential + normal +
            mass * g * sim.position(0).z();
   };
-  const double start = 0.5 * mass * v0 * v0 + mass * g * (r - rest) +
-                       (std::is_same_v<Contact, contact::hookean>
-                            ? 0.5 * k_hooke * rest * rest
-                            : 8.0 / 15.0 * m_glass.young_modulus / (1 - 0.09) * std::sqrt(r) *
-                                  std::pow(rest, 2.5));
+  const double start =
+      0.5 * mass * v0 * v0 + mass * g * (r - rest) +
+      (std::is_same_v<Contact, contact::hookean>
+           ? 0.5 * k_hooke * rest * rest
+           : 8.0 / 15.0 * m_glass.young_modulus / (1 - 0.09) * std::sqrt(r) * std::pow(rest, 2.5));
   const double kinetic = 0.5 * mass * v0 * v0;  // the energy that moves
   outcome out{0, 0};
   for (int n = 1; n <= steps; ++n) {
@@ -89,8 +89,8 @@ TEST_CASE_TEMPLATE("an elastic sticking contact converges at the integrator's or
     const double energy_order = std::log2(coarse.energy_error / fine.energy_error);
     CAPTURE(coarse.velocity_error);
     CAPTURE(coarse.energy_error);
-    CHECK(order == doctest::Approx(2).epsilon(0.05));         // 2 +- 0.1
-    CHECK(energy_order == doctest::Approx(2).epsilon(0.1));   // 2 +- 0.2
+    CHECK(order == doctest::Approx(2).epsilon(0.05));        // 2 +- 0.1
+    CHECK(energy_order == doctest::Approx(2).epsilon(0.1));  // 2 +- 0.2
     CHECK(coarse.energy_error < 0.01);  // was 13 % with springs advanced by the predicted velocity
   }
   SUBCASE("symplectic_euler: order 1") {

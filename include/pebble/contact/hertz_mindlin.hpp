@@ -24,10 +24,10 @@ struct hertz_mindlin {
 
   /// Per material pair, computed once.
   struct coefficients {
-    double effective_young = 0;   ///< E* [Pa]
-    double effective_shear = 0;   ///< G* [Pa]
-    double shear_young_root = 0;  ///< sqrt(G*/E*): the tangential damping from the normal one
-    double normal_damping = 0;    ///< c_n / sqrt(S_n m*), >= 0
+    double effective_young = 0;     ///< E* [Pa]
+    double effective_shear = 0;     ///< G* [Pa]
+    double shear_young_root = 0;    ///< sqrt(G*/E*): the tangential damping from the normal one
+    double normal_damping = 0;      ///< c_n / sqrt(S_n m*), >= 0
     double tangential_damping = 0;  ///< c_t / sqrt(S_t m*) = -2 sqrt(5/6) beta(e), >= 0
     double friction = 0;            ///< mu_s
     bool plastic = false;           ///< e = 0 with achieved_restitution
@@ -35,9 +35,9 @@ struct hertz_mindlin {
 
   void validate() const {
     if (damping != damping_rule::achieved_restitution && damping != damping_rule::edem_formula)
-      throw invalid_parameter(pebble::detail::concat(
-          "contact::hertz_mindlin.damping = ", static_cast<int>(damping),
-          " is not a damping_rule (achieved_restitution or edem_formula)"));
+      throw invalid_parameter(
+          pebble::detail::concat("contact::hertz_mindlin.damping = ", static_cast<int>(damping),
+                                 " is not a damping_rule (achieved_restitution or edem_formula)"));
   }
 
   coefficients derive(const resolved_material& a, const resolved_material& b,

@@ -70,8 +70,8 @@ inline double clamped_restitution(normal_law_form form, double gamma) noexcept {
   if (gamma <= 0) return 1.0;
   const auto force = [&](double x, double v) {
     return x >= 0 ? detail::power(x, form.elastic_exponent) +
-                       gamma * detail::power(x, form.damping_exponent) * v
-                 : 0.0;
+                        gamma * detail::power(x, form.damping_exponent) * v
+                  : 0.0;
   };
   const double h = std::min(2e-4, 0.05 / gamma);
   double x = 0, v = 1;
@@ -107,8 +107,7 @@ inline double clamped_restitution(normal_law_form form, double gamma) noexcept {
 /// and many simulations of a program share them.
 inline double damping_for_restitution(normal_law_form form, double restitution) {
   pebble::detail::require_in_range("damping_for_restitution: restitution", restitution, 0.0,
-                                   pebble::detail::bound::open, 1.0,
-                                   pebble::detail::bound::closed);
+                                   pebble::detail::bound::open, 1.0, pebble::detail::bound::closed);
   if (restitution == 1) return 0.0;
   struct remembered {
     double p, q, e, gamma;

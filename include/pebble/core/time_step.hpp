@@ -1,6 +1,6 @@
 #pragma once
 // Time-step estimates: the Rayleigh time of an element sphere and the duration of an undamped
-// Hertz impact (Johnson, Contact Mechanics, 1985, sec. 11.1; the formulas of PHYSICS.md).
+// Hertz impact (Johnson, Contact Mechanics, 1985, sec. 11.1; docs/physics/time_step.md).
 #include <pebble/core/materials.hpp>
 
 #include <cmath>

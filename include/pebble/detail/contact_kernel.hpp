@@ -9,9 +9,9 @@
 namespace pebble::detail {
 
 struct contact_frame {
-  vec3 normal;              ///< from i towards j
-  double overlap;           ///< delta > 0
-  vec3 relative_velocity;   ///< velocity of i's material point at the contact relative to j's
+  vec3 normal;             ///< from i towards j
+  double overlap;          ///< delta > 0
+  vec3 relative_velocity;  ///< velocity of i's material point at the contact relative to j's
   /// The same relative velocity during the last drift, the one that moved the positions (read
   /// only by schemes whose velocities at an evaluation differ from it)
   vec3 drift_velocity;
@@ -19,6 +19,9 @@ struct contact_frame {
   double effective_mass;    ///< m*
   vec3 angular_velocity_i;
   vec3 angular_velocity_j;
+  /// The angular velocities during the last drift (read as drift_velocity is)
+  vec3 drift_angular_velocity_i;
+  vec3 drift_angular_velocity_j;
   double inverse_inertia_sum;  ///< 1/I_i + 1/I_j about the rolling axis
 };
 
@@ -52,9 +55,8 @@ inline contact_loads resolve_contact(const Contact& law, const Rolling& rolling_
     sliding = step.history_step * tangential_part(f.drift_velocity, f.normal);
   else
     sliding = step.history_step * tangential_velocity;
-  const contact::geometry g{f.normal,           f.overlap,          normal_speed,
-                            tangential_velocity, sliding,           f.effective_radius,
-                            f.effective_mass};
+  const contact::geometry g{f.normal, f.overlap,          normal_speed,    tangential_velocity,
+                            sliding,  f.effective_radius, f.effective_mass};
   contact_loads loads;
   loads.law = law.evaluate(g, p.contact, history.contact, step.time_step);
   loads.force_on_i = loads.law.tangential - loads.law.normal * f.normal;
@@ -65,6 +67,8 @@ inline contact_loads resolve_contact(const Contact& law, const Rolling& rolling_
                                loads.law.normal,
                                f.effective_radius,
                                f.inverse_inertia_sum,
+                               SeparateDrift ? f.drift_angular_velocity_i : f.angular_velocity_i,
+                               SeparateDrift ? f.drift_angular_velocity_j : f.angular_velocity_j,
                                step.time_step,
                                step.history_step};
     loads.rolling = rolling_model.evaluate(rg, p.rolling, history.rolling);

@@ -18,7 +18,7 @@ struct velocity_verlet {
     // v_{n+1/2} = v_n + dt/2 a_n,  x_{n+1} = x_n + dt v_{n+1/2},  v* = v_{n+1/2} + dt/2 a_n
     s.advance(dt / 2, dt, dt / 2);
     s.evaluate_loads(dt);  // a_{n+1} = a(x_{n+1}, v*); springs advance by v_{n+1/2} dt
-    s.correct(dt / 2);   // v_{n+1} = v_{n+1/2} + dt/2 a_{n+1}
+    s.correct(dt / 2);     // v_{n+1} = v_{n+1/2} + dt/2 a_{n+1}
   }
 };
 

@@ -12,7 +12,11 @@ struct geometry {
   double normal_force;         ///< F_n >= 0 after the clamp [N]
   double effective_radius;     ///< R* of the element spheres [m]
   double inverse_inertia_sum;  ///< 1/I_i + 1/I_j about the rolling axis (0 for a wall) [1/(kg m^2)]
-  double time_step;            ///< dt [s]
+  /// w_i and w_j during the last drift, the ones that turned the bodies: a history that
+  /// accumulates a rotation advances with these, times history_step [rad/s].
+  vec3 drift_angular_velocity_i;
+  vec3 drift_angular_velocity_j;
+  double time_step;  ///< dt [s]
   /// The time by which per-contact histories advance in this evaluation: dt in a step, zero
   /// when the loads of the current state are only looked at [s].
   double history_step;
@@ -37,6 +41,12 @@ struct friction_coefficients {
     return {p.rolling_friction};
   }
 };
+
+/// Tangential part of the relative angular velocity during the last drift: what a rolling
+/// rotation accumulates, times history_step.
+inline vec3 relative_rolling_drift(const geometry& g) noexcept {
+  return tangential_part(g.drift_angular_velocity_i - g.drift_angular_velocity_j, g.normal);
+}
 
 /// A model without per-contact state.
 struct no_history {

@@ -40,14 +40,14 @@ void reorder_loads(const std::vector<std::uint32_t>& old_of_new, std::vector<vec
                    drift_velocities<Keep>& drifted) {
   reorder(old_of_new, force, torque);
   if constexpr (Keep)
-    reorder(old_of_new, previous.force, previous.torque, drifted.velocity, drifted.angular_velocity);
+    reorder(old_of_new, previous.force, previous.torque, drifted.velocity,
+            drifted.angular_velocity);
 }
 
 /// A new body's loads start at zero; its drift velocities are its velocities.
 template <bool Keep>
-void add_loads(std::vector<vec3>& force, std::vector<vec3>& torque,
-               previous_loads<Keep>& previous, drift_velocities<Keep>& drifted, const vec3& v,
-               const vec3& w) {
+void add_loads(std::vector<vec3>& force, std::vector<vec3>& torque, previous_loads<Keep>& previous,
+               drift_velocities<Keep>& drifted, const vec3& v, const vec3& w) {
   force.push_back(vec3::Zero());
   torque.push_back(vec3::Zero());
   if constexpr (Keep) {

@@ -27,10 +27,10 @@ inline void rotate_into_tangent_plane(vec3& xi, const vec3& n) noexcept {
   }
 }
 
-/// Advances the spring by the sliding since the last evaluation and returns F_t = -stiffness xi + damping, capped at
-/// friction_limit = mu_s F_n. When capped, xi is reset so that the spring alone carries the
-/// capped force, xi = -F_t / stiffness: the spring then holds the elastic displacement of a
-/// fully mobilised contact, in the direction that resists sliding.
+/// Advances the spring by the sliding since the last evaluation and returns F_t = -stiffness xi +
+/// damping, capped at friction_limit = mu_s F_n. When capped, xi is reset so that the spring alone
+/// carries the capped force, xi = -F_t / stiffness: the spring then holds the elastic displacement
+/// of a fully mobilised contact, in the direction that resists sliding.
 ///
 /// Resetting to the capped force minus its damping part (LAMMPS' granular pair styles, and the
 /// founding physics notes) stores a spring that points the wrong way whenever the damping

@@ -1,9 +1,10 @@
 #pragma once
-// Exact mass properties of a union of spheres whose centres lie on one axis (PHYSICS.md,
-// "Shapes"): the cross-section radius is rho(z) = max_s sqrt(r_s^2 - (z - z_s)^2), so
-// rho^2 = -z^2 + max_s (2 z_s z + r_s^2 - z_s^2) is a parabola on each interval where one sphere
-// is outermost. Splitting the axis at every end of a sphere and every crossing of two spheres'
-// profiles and integrating the polynomials exactly on each piece gives
+// Exact mass properties of a union of spheres whose centres lie on one axis
+// (docs/physics/clumps.md, "Mass properties"): the cross-section radius is rho(z) = max_s
+// sqrt(r_s^2 - (z - z_s)^2), so rho^2 = -z^2 + max_s (2 z_s z + r_s^2 - z_s^2) is a parabola on
+// each interval where one sphere is outermost. Splitting the axis at every end of a sphere and
+// every crossing of two spheres' profiles and integrating the polynomials exactly on each piece
+// gives
 //   V = int pi rho^2 dz,  I_a = int pi/2 rho^4 dz,  I_t = int (pi/4 rho^4 + pi rho^2 (z - zc)^2) dz
 // (per unit density) with no discretisation error.
 #include <pebble/shape/element.hpp>

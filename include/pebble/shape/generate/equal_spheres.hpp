@@ -1,10 +1,10 @@
 #pragma once
 // Clumps of two or three equal spheres fitted to a volume and a surface area: the way to rebuild
 // the tri-sphere particles of Santos et al., whose shapes are drawn only in figures but whose
-// volumes and areas are tabulated (PHYSICS.md). The area and volume of such a clump scale as
-// r^2 and r^3 at a fixed spacing ratio s/r, so the sphericity pi^(1/3) (6V)^(2/3) / A fixes s/r
-// (found by bisection, the sphericity falling as the spheres separate) and the volume then fixes
-// r. Volumes and areas of the unions are integrated numerically
+// volumes and areas are tabulated (docs/physics/clumps.md, "Generators"). The area and volume of
+// such a clump scale as r^2 and r^3 at a fixed spacing ratio s/r, so the sphericity pi^(1/3)
+// (6V)^(2/3) / A fixes s/r (found by bisection, the sphericity falling as the spheres separate) and
+// the volume then fixes r. Volumes and areas of the unions are integrated numerically
 // (shape/detail/union_integration.hpp).
 #include <pebble/core/error.hpp>
 #include <pebble/shape/clump.hpp>
