@@ -2,7 +2,7 @@
 // rotation scheme, on the batch layout the clump state uses, and the fused advance (kicks,
 // drift, turn, element placement) of tri-sphere clumps. 4096 bodies with random orientations
 // and angular momenta turning by about 0.01 rad per step, as in a dense DEM bed.
-#include <pebble/pebble.hpp>
+#include <pebble/clumps.hpp>
 
 #include <benchmark/benchmark.h>
 

@@ -6,7 +6,7 @@
 // simulated at dt = 0.2 T_R: bodies, elements, contacts, wall time, simulated s per wall s.
 //
 //   bench_cost_table
-#include <pebble/pebble.hpp>
+#include <pebble/clumps.hpp>
 #include <pebble/shape/generate/profile.hpp>
 
 #include <chrono>

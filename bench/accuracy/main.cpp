@@ -16,7 +16,7 @@
 //   shape      a cylinder and a spheroid of aspect ratio 2 inscribed with 1, 2, 3, 5, 10, 20
 //              elements: volume and surface deviation against the solid, next to the cost of
 //              a settled bed of 500 such clumps
-#include <pebble/pebble.hpp>
+#include <pebble/clumps.hpp>
 #include <pebble/shape/generate/profile.hpp>
 
 #include <algorithm>

@@ -9,7 +9,7 @@
 // of a 0.34 x 0.34 m box with plane side walls. Glass-like: density 2500, E = 2.16e8 Pa,
 // nu = 0.3, e = 0.5, mu = 0.5, constant rolling torque mu_r = 0.1. Hertz-Mindlin, velocity
 // Verlet, dt = 0.2 T_R, skin 1 mm.
-#include <pebble/pebble.hpp>
+#include <pebble/clumps.hpp>
 
 #include <Eigen/Geometry>
 

@@ -3,6 +3,8 @@
 // same scene as bench/support/settled_bed.hpp (glass, a box of plane walls, dt = 0.2 T_R of the
 // elements) with N bodies of one shape, poured from a lattice with random orientations, settled
 // once and cached (centre and orientation of every body).
+#include <pebble/clumps.hpp>
+
 #include <Eigen/Geometry>
 
 #include <cmath>

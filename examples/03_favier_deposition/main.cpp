@@ -8,7 +8,7 @@
 //
 //   example_03_favier_deposition [--case pair|cylinder|taper|all] [--scale f] [--time s] [--out
 //   dir]
-#include <pebble/pebble.hpp>
+#include <pebble/clumps.hpp>
 #include <pebble/shape/generate/profile.hpp>
 
 #include <array>

@@ -4,7 +4,7 @@
 // to their tabulated volumes and areas, and sand-like grains. Writes each shape as a clump file
 // under out/04_clump_shapes/.
 #include <pebble/io/clump_file.hpp>
-#include <pebble/pebble.hpp>
+#include <pebble/clumps.hpp>
 #include <pebble/shape/generate/equal_spheres.hpp>
 #include <pebble/shape/generate/profile.hpp>
 #include <pebble/shape/generate/sand.hpp>

@@ -7,10 +7,13 @@
 //     using walls   = pebble::walls<pebble::wall::plane>;
 //   };
 #include <pebble/contact/hertz_mindlin.hpp>
-#include <pebble/integrate/rotation/splitting.hpp>
 #include <pebble/integrate/velocity_verlet.hpp>
 #include <pebble/rolling/none.hpp>
 #include <pebble/shape/sphere.hpp>
+
+namespace pebble::integrate::rotation {
+struct splitting;  // integrate/rotation/splitting.hpp; only clump simulators need its definition
+}  // namespace pebble::integrate::rotation
 
 namespace pebble {
 

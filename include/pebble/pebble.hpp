@@ -1,13 +1,11 @@
 #pragma once
-// Umbrella header: everything a scene needs.
+// Umbrella header: everything a scene of spheres needs. Clump scenes include pebble/clumps.hpp,
+// which adds the clump shapes, their store, the rotation schemes, generators and clump files.
 #include <pebble/config.hpp>
 #include <pebble/contact/hertz_mindlin.hpp>
 #include <pebble/contact/hookean.hpp>
 #include <pebble/core/materials.hpp>
 #include <pebble/core/time_step.hpp>
-#include <pebble/integrate/rotation/direction_cosines.hpp>
-#include <pebble/integrate/rotation/explicit_quaternion.hpp>
-#include <pebble/integrate/rotation/splitting.hpp>
 #include <pebble/integrate/symplectic_euler.hpp>
 #include <pebble/integrate/velocity_verlet.hpp>
 #include <pebble/io/csv_writer.hpp>
@@ -16,8 +14,6 @@
 #include <pebble/observe/observables.hpp>
 #include <pebble/observe/packing.hpp>
 #include <pebble/rolling/models.hpp>
-#include <pebble/shape/axisymmetric_clump.hpp>
-#include <pebble/shape/clump.hpp>
 #include <pebble/shape/sphere.hpp>
 #include <pebble/simulation.hpp>
 #include <pebble/wall/plane.hpp>

@@ -4,7 +4,6 @@
 // element has moved more than half the skin), zero loads, element-element contacts, element-wall
 // contacts, each through the bundle's contact law and rolling model.
 #include <pebble/config.hpp>
-#include <pebble/core/effective_moduli.hpp>
 #include <pebble/core/error.hpp>
 #include <pebble/core/index_range.hpp>
 #include <pebble/core/inline.hpp>
@@ -19,8 +18,11 @@
 #include <pebble/neighbor/cell_grid.hpp>
 #include <pebble/neighbor/verlet_list.hpp>
 #include <pebble/observe/energy_ledger.hpp>
+#include <pebble/simulation/estimates.hpp>
+#include <pebble/simulation/scene_checks.hpp>
 #include <pebble/state/body_store.hpp>
 #include <pebble/state/reorder.hpp>
+#include <pebble/state/sphere_bodies.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -65,7 +67,6 @@ class simulation {
   /// The springs advance with the drift velocities, kept apart from the evaluation velocities
   /// by integrators that predict the latter (velocity_verlet).
   static constexpr bool separate_drift = bodies_type::separate_drift;
-  using rotation_quaternion = integrate::rotation::quaternion;
   /// What `add` takes as the orientation of a body: the axis of an axisymmetric clump, the
   /// quaternion of a general one (spheres have none).
   using orientation_type = typename detail::orientation_of<bodies_type>::type;
@@ -81,8 +82,7 @@ class simulation {
         contact_(validated(contact)),
         rolling_(validated(rolling)),
         pairs_(materials_, contact_, rolling_),
-        particle_materials_(materials_.size(), false),
-        wall_materials_(materials_.size(), false) {}
+        checks_(materials_.size()) {}
 
   // ---- scene -------------------------------------------------------------------------------
 
@@ -95,7 +95,7 @@ class simulation {
     const std::string where = detail::concat("add: particle #", bodies_.size());
     const resolved_material& m =
         check_new_body(where, shape, mat, position, velocity, angular_velocity);
-    check_elements_clear_of_walls(where, {{position, shape.radius}});
+    detail::scene_checks::clear_of_walls(where, {{position, shape.radius}}, walls_);
     bodies_.push_back(position, velocity, angular_velocity, shape.radius, shape.mass(m.density),
                       shape.moment_of_inertia(m.density), mat.index);
     return body_added(mat);
@@ -113,14 +113,9 @@ class simulation {
         detail::concat("add: ", shape_type::name, " '", shape.type_name(), "' #", bodies_.size());
     const resolved_material& m =
         check_new_body(where, shape, mat, position, velocity, angular_velocity);
-    const orientation_type turned = normalised_orientation(where, orientation);
-    using traits = typename bodies_type::traits;
-    std::vector<std::pair<vec3, double>> elements;
-    const auto offsets = traits::offsets(shape);
-    const auto radii = traits::radii(shape);
-    for (std::size_t k = 0; k < offsets.size(); ++k)
-      elements.emplace_back(traits::place(position, turned, offsets[k]), radii[k]);
-    check_elements_clear_of_walls(where, elements);
+    const orientation_type turned = bodies_type::normalised_orientation(where, orientation);
+    detail::scene_checks::clear_of_walls(
+        where, bodies_type::element_spheres(shape, position, turned), walls_);
     const std::uint32_t cls = bodies_.intern(shape, mat.index, m.density);
     bodies_.push_back(cls, position, turned, velocity, angular_velocity);
     return body_added(mat);
@@ -134,19 +129,18 @@ class simulation {
     auto& set = walls_.template get<Kind>();
     const std::string where = detail::concat("add_wall: ", Kind::name, " #", set.walls.size());
     wall.prepare(where);
-    (void)materials_[mat];
-    require_pairs(where, mat, true);
+    checks_.new_wall(where, mat, materials_, pairs_);
     const auto& ex = bodies_.element_positions();
     const auto& er = bodies_.element_radii();
     for (std::uint32_t e = 0; e < ex.size(); ++e)
-      check_not_behind(
+      detail::scene_checks::not_behind(
           detail::concat("add_wall: particle #", numbering_.particle_at(bodies_.body_of(e))), ex[e],
           er[e], wall, set.walls.size());
     set.walls.push_back(wall);
     set.material.push_back(mat.index);
     set.force.push_back(vec3::Zero());
     set.candidates.emplace_back();
-    wall_materials_[mat.index] = true;
+    checks_.wall_uses(mat);
     scene_changed();
     return {static_cast<std::uint32_t>(set.walls.size() - 1)};
   }
@@ -220,12 +214,7 @@ class simulation {
   /// Smallest Rayleigh time over all element spheres [s].
   double rayleigh_time_step() const {
     require_bodies("rayleigh_time_step");
-    const auto& r = bodies_.element_radii();
-    double t = detail::infinity;
-    for (std::uint32_t e = 0; e < r.size(); ++e)
-      t = std::min(
-          t, rayleigh_time(materials_[material_id{bodies_.material[bodies_.body_of(e)]}], r[e]));
-    return t;
+    return detail::smallest_rayleigh_time(bodies_, materials_);
   }
 
   /// Shortest undamped Hertz contact time at approach speed `speed` over the pairs the scene can
@@ -234,32 +223,7 @@ class simulation {
   double hertz_contact_time(double speed) const {
     detail::require_positive("hertz_contact_time: speed", speed);
     require_bodies("hertz_contact_time");
-    constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
-    const auto& radius = bodies_.element_radii();
-    std::vector<std::uint32_t> smallest(materials_.size(), none);  // element per material
-    for (std::uint32_t e = 0; e < radius.size(); ++e) {
-      std::uint32_t& s = smallest[bodies_.material[bodies_.body_of(e)]];
-      if (s == none || radius[e] < radius[s]) s = e;
-    }
-    double t = detail::infinity;
-    for (std::uint32_t a = 0; a < materials_.size(); ++a) {
-      const std::uint32_t i = smallest[a];
-      if (i == none) continue;
-      const double mi = bodies_.mass(bodies_.body_of(i));
-      for (std::uint32_t b = 0; b < materials_.size(); ++b) {
-        const std::uint32_t j = smallest[b];
-        if (j == none) continue;
-        const double mj = bodies_.mass(bodies_.body_of(j));
-        const double r = radius[i] * radius[j] / (radius[i] + radius[j]);
-        t = std::min(
-            t, undamped_hertz_impact(young(a, b), r, mi * mj / (mi + mj), speed).contact_time);
-      }
-      walls_.for_each_set([&](const auto& set) {
-        for (std::uint32_t wm : set.material)
-          t = std::min(t, undamped_hertz_impact(young(a, wm), radius[i], mi, speed).contact_time);
-      });
-    }
-    return t;
+    return detail::shortest_hertz_contact(bodies_, materials_, walls_, speed);
   }
 
   // ---- running ---------------------------------------------------------------------------
@@ -449,11 +413,6 @@ class simulation {
     return p;
   }
 
-  /// E* of two materials, for the time-step estimates.
-  double young(std::uint32_t a, std::uint32_t b) const {
-    return effective_young(materials_[material_id{a}], materials_[material_id{b}]);
-  }
-
   /// The moves integrators compose a step from (integrate/concept.hpp).
   struct stepper {
     simulation& s;
@@ -526,72 +485,14 @@ class simulation {
                                           material_id mat, const vec3& position,
                                           const vec3& velocity,
                                           const vec3& angular_velocity) const {
-    shape.validate(where);
-    detail::require_finite_vector(where + " position", position);
-    detail::require_finite_vector(where + " velocity", velocity);
-    detail::require_finite_vector(where + " angular_velocity", angular_velocity);
-    const resolved_material& m = materials_[mat];
-    if (m.rigid())
-      throw invalid_parameter(
-          detail::concat(where, ": material #", mat.index,
-                         " is rigid (infinite modulus); only walls may be rigid"));
-    require_pairs(where, mat, false);
-    return m;
-  }
-
-  static vec3 normalised_orientation(const std::string& where, const vec3& axis) {
-    detail::require_finite_vector(where + " axis", axis);
-    const double length = axis.norm();
-    if (!(length > 0))
-      throw invalid_parameter(
-          detail::concat(where, " axis has length ", length, "; allowed range (0, inf)"));
-    return axis / length;
-  }
-  static rotation_quaternion normalised_orientation(const std::string& where,
-                                                    const rotation_quaternion& q) {
-    const double length = q.norm();
-    if (!std::isfinite(length) || !(length > 0))
-      throw invalid_parameter(detail::concat(where, " orientation quaternion has norm ", length,
-                                             "; allowed range (0, inf), finite"));
-    return q.normalized();
-  }
-
-  void check_elements_clear_of_walls(const std::string& where,
-                                     const std::vector<std::pair<vec3, double>>& elements) const {
-    walls_.for_each_set([&](const auto& set) {
-      for (std::size_t w = 0; w < set.walls.size(); ++w)
-        for (const auto& [x, r] : elements) check_not_behind(where, x, r, set.walls[w], w);
-    });
+    return checks_.new_body(where, shape, mat, position, velocity, angular_velocity, materials_,
+                            pairs_);
   }
 
   std::uint32_t body_added(material_id mat) {
-    particle_materials_[mat.index] = true;
+    checks_.particle_uses(mat);
     scene_changed();
     return numbering_.add();
-  }
-
-  /// A particle material needs pairs with itself, the other particles' and the walls'
-  /// materials; a wall material only with the particles' (walls never touch each other).
-  void require_pairs(const std::string& where, material_id mat, bool for_wall) const {
-    for (std::uint32_t other = 0; other < materials_.size(); ++other) {
-      const bool meets = particle_materials_[other] ||
-                         (!for_wall && (wall_materials_[other] || other == mat.index));
-      if (meets && !pairs_.defined(mat.index, other))
-        throw invalid_parameter(detail::concat(
-            where, ": no pair parameters for material #", mat.index, " with material #", other,
-            "; call materials::pair before constructing the simulation"));
-    }
-  }
-
-  template <class Wall>
-  static void check_not_behind(const std::string& where, const vec3& x, double radius,
-                               const Wall& w, std::size_t wall_index) {
-    const double d = w.signed_distance(x);
-    if (d < 0)
-      throw invalid_parameter(detail::concat(where, " at (", x.x(), ", ", x.y(), ", ", x.z(),
-                                             ") overlaps ", Wall::name, " wall #", wall_index,
-                                             " by ", radius - d, " m, more than its radius ",
-                                             radius, "; allowed overlap range [0, radius]"));
   }
 
   /// Bodies or walls were added or moved: lists and loads must be rebuilt, the ledger restarts.
@@ -1205,7 +1106,7 @@ class simulation {
   std::vector<std::uint32_t> cuts_;  // share_work's boundaries, kept to reuse the buffer
   std::uint32_t evaluations_since_split_ = 0;
   bool displacement_known_ = false;
-  std::vector<bool> particle_materials_, wall_materials_;
+  detail::scene_checks checks_;
   std::function<void(const std::string&)> warn_;
   vec3 gravity_ = vec3::Zero();
   double dt_ = 0;

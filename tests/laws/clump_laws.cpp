@@ -3,6 +3,8 @@
 // The energy ledger balances the kinetic energy to round-off (with the rotation scheme's own
 // energy change booked as rotation_drift), no mechanism creates energy, and pair loads are equal
 // and opposite and keep angular momentum (except RVD, by its definition).
+#include <pebble/clumps.hpp>
+
 #include <doctest/doctest.h>
 
 #include <cmath>

@@ -1,6 +1,6 @@
 // Clumps in contact: a one-element clump is a sphere, loads are summed onto the body about its
 // centre of mass, elements of one body never touch each other.
-#include <pebble/pebble.hpp>
+#include <pebble/clumps.hpp>
 
 #include <doctest/doctest.h>
 

@@ -4,7 +4,7 @@
 #include <pebble/contact/concept.hpp>
 #include <pebble/detail/wall_store.hpp>
 #include <pebble/integrate/concept.hpp>
-#include <pebble/pebble.hpp>
+#include <pebble/clumps.hpp>
 #include <pebble/rolling/concept.hpp>
 #include <pebble/wall/concept.hpp>
 

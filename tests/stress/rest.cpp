@@ -2,7 +2,7 @@
 // of spheres at rest under every rolling model, which must not creep or gain energy from
 // friction or rolling resistance. The fast variants run in the normal suite; the doctest suite
 // "long" holds the bed ten times longer.
-#include <pebble/pebble.hpp>
+#include <pebble/clumps.hpp>
 
 #include <doctest/doctest.h>
 

@@ -1,7 +1,7 @@
 #pragma once
 // A box of bodies packed tighter than their size: every body is pushed by its neighbours and
 // the walls from the first step. Shared by the threads and sorting tests.
-#include <pebble/pebble.hpp>
+#include <pebble/clumps.hpp>
 
 #include <Eigen/Geometry>
 

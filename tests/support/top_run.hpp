@@ -1,7 +1,7 @@
 #pragma once
 // The torque-free asymmetric top run by the library and measured against its closed form
 // (support/free_top.hpp): used by the rotation verification and the accuracy benchmark.
-#include <pebble/pebble.hpp>
+#include <pebble/clumps.hpp>
 
 #include <chrono>
 #include <cmath>

@@ -1,7 +1,7 @@
 // Rotation of rigid clumps against closed forms: the torque-free asymmetric top (Jacobi
 // elliptic functions), the precession of a symmetric top, and an elastic, frictionless clump
 // bouncing on a plane.
-#include <pebble/pebble.hpp>
+#include <pebble/clumps.hpp>
 
 #include <doctest/doctest.h>
 

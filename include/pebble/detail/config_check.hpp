@@ -4,11 +4,9 @@
 #include <pebble/config.hpp>
 #include <pebble/contact/concept.hpp>
 #include <pebble/integrate/concept.hpp>
-#include <pebble/integrate/rotation/concept.hpp>
 #include <pebble/rolling/concept.hpp>
-#include <pebble/shape/axisymmetric_clump.hpp>
-#include <pebble/shape/clump.hpp>
 #include <pebble/shape/concept.hpp>
+#include <pebble/state/body_store.hpp>
 #include <pebble/wall/concept.hpp>
 
 namespace pebble::detail {
@@ -52,18 +50,14 @@ constexpr bool check_config() {
   static_assert(
       requires { typename Config::rotation; },
       "the config needs `using rotation = ...` (derive it from pebble::defaults)");
-  static_assert(
-      integrate::rotation::RotationScheme<typename Config::rotation>,
-      "Config::rotation must be a rotation scheme: name, order and a drift(...) for an axis "
-      "or a quaternion (integrate/rotation/concept.hpp)");
-  if constexpr (std::is_same_v<typename Config::shape, shape::axisymmetric_clump>)
-    static_assert(integrate::rotation::DriftsAxis<typename Config::rotation>,
-                  "this rotation scheme cannot turn the axis of an axisymmetric clump (it needs "
-                  "drift(axis, L, axial_inverse_inertia, h))");
-  if constexpr (std::is_same_v<typename Config::shape, shape::clump>)
-    static_assert(integrate::rotation::DriftsQuaternion<typename Config::rotation>,
-                  "this rotation scheme cannot turn a general clump (it needs drift(quaternion, L, "
-                  "inverse principal inertia, h))");
+  // The store checks the rotation scheme against its shape (state/clump_bodies.hpp): a sphere
+  // simulator neither needs nor parses one.
+  if constexpr (
+      requires { typename Config::shape; } && requires { typename Config::integrator; })
+    static_assert(state::HasBodyStore<typename Config::shape, typename Config::rotation,
+                                      Config::integrator::keeps_previous_loads>,
+                  "no body store is known for Config::shape: include the header of its store "
+                  "(pebble/clumps.hpp for the clump shapes)");
   static_assert(wall_list_check<typename Config::walls>::is_walls,
                 "Config::walls must be pebble::walls<Kind...>");
   static_assert(wall_list_check<typename Config::walls>::value);

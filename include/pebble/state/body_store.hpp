@@ -1,30 +1,19 @@
 #pragma once
-// Which state a shape's bodies carry. One specialisation per shape; the rotation scheme matters
-// only to shapes with an orientation.
-#include <pebble/shape/axisymmetric_clump.hpp>
-#include <pebble/shape/clump.hpp>
-#include <pebble/shape/sphere.hpp>
-#include <pebble/state/clump_bodies.hpp>
-#include <pebble/state/sphere_bodies.hpp>
+// Which store holds the bodies of a shape. The map is open: each store header specialises
+// body_store_for for the shapes it holds (state/sphere_bodies.hpp for spheres,
+// state/clump_bodies.hpp for both clump kinds), so the core names no shape but the default.
+// The rotation scheme matters only to shapes with an orientation.
+#include <pebble/core/vec3.hpp>
 
 namespace pebble::state {
 
 template <class Shape, class Rotation, bool KeepPreviousLoads>
 struct body_store_for;
 
-template <class Rotation, bool KeepPreviousLoads>
-struct body_store_for<shape::sphere, Rotation, KeepPreviousLoads> {
-  using type = sphere_bodies<KeepPreviousLoads>;
-};
-
-template <class Rotation, bool KeepPreviousLoads>
-struct body_store_for<shape::axisymmetric_clump, Rotation, KeepPreviousLoads> {
-  using type = clump_bodies<shape::axisymmetric_clump, Rotation, KeepPreviousLoads>;
-};
-
-template <class Rotation, bool KeepPreviousLoads>
-struct body_store_for<shape::clump, Rotation, KeepPreviousLoads> {
-  using type = clump_bodies<shape::clump, Rotation, KeepPreviousLoads>;
+/// Whether a store for Shape is known here (its header is included).
+template <class Shape, class Rotation, bool KeepPreviousLoads>
+concept HasBodyStore = requires {
+  typename body_store_for<Shape, Rotation, KeepPreviousLoads>::type;
 };
 
 template <class Shape, class Rotation, bool KeepPreviousLoads>
@@ -46,5 +35,3 @@ requires Bodies::has_orientation struct orientation_of<Bodies> {
 };
 
 }  // namespace pebble::detail
-
-namespace pebble::state {}  // namespace pebble::state

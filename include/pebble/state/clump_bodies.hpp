@@ -5,16 +5,21 @@
 // and the index of its class (type and material). Element world positions are kept in their own
 // contiguous arrays for the neighbour search and the contact loops, updated after every drift.
 // Kicks change the angular momentum L; the angular velocity w = I^-1 L is derived from it.
+#include <pebble/core/error.hpp>
 #include <pebble/core/inline.hpp>
 #include <pebble/core/vec3.hpp>
+#include <pebble/integrate/rotation/concept.hpp>
 #include <pebble/integrate/rotation/inertia.hpp>
 #include <pebble/shape/axisymmetric_clump.hpp>
 #include <pebble/shape/clump.hpp>
+#include <pebble/state/body_store.hpp>
 #include <pebble/state/sphere_bodies.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <string>
+#include <utility>
 #include <vector>
 
 namespace pebble::state {
@@ -45,6 +50,15 @@ struct clump_traits<shape::axisymmetric_clump> {
     return {1 / (density * s.axial_inertia()), 1 / (density * s.transverse_inertia())};
   }
   static double largest(const inverse_inertia& inv) { return std::max(inv.axial, inv.transverse); }
+  /// The unit axis along `axis`; throws for a zero or non-finite one.
+  static orientation normalised(const std::string& where, const vec3& axis) {
+    pebble::detail::require_finite_vector(where + " axis", axis);
+    const double length = axis.norm();
+    if (!(length > 0))
+      throw invalid_parameter(
+          pebble::detail::concat(where, " axis has length ", length, "; allowed range (0, inf)"));
+    return axis / length;
+  }
   static vec3 place(const vec3& centre, const orientation& axis, offset z) noexcept {
     return centre + z * axis;
   }
@@ -84,6 +98,14 @@ struct clump_traits<shape::clump> {
     return (density * s.principal_inertia()).cwiseInverse();
   }
   static double largest(const inverse_inertia& inv) { return inv.maxCoeff(); }
+  /// The unit quaternion along q; throws for a zero or non-finite one.
+  static orientation normalised(const std::string& where, const orientation& q) {
+    const double length = q.norm();
+    if (!std::isfinite(length) || !(length > 0))
+      throw invalid_parameter(pebble::detail::concat(where, " orientation quaternion has norm ",
+                                                     length, "; allowed range (0, inf), finite"));
+    return q.normalized();
+  }
   static vec3 place(const vec3& centre, const orientation& q, const offset& x) noexcept {
     return centre + q * x;
   }
@@ -101,8 +123,26 @@ struct clump_traits<shape::clump> {
   }
 };
 
+/// Whether Rotation can turn the orientation of Shape, with the sentence that says what it lacks.
+template <class Shape, class Rotation>
+constexpr bool check_rotation_for() {
+  static_assert(rotation::RotationScheme<Rotation>,
+                "Config::rotation must be a rotation scheme: name, order and a drift(...) for an "
+                "axis or a quaternion (integrate/rotation/concept.hpp)");
+  if constexpr (std::is_same_v<Shape, shape::axisymmetric_clump>)
+    static_assert(rotation::DriftsAxis<Rotation>,
+                  "this rotation scheme cannot turn the axis of an axisymmetric clump (it needs "
+                  "drift(axis, L, axial_inverse_inertia, h))");
+  else
+    static_assert(rotation::DriftsQuaternion<Rotation>,
+                  "this rotation scheme cannot turn a general clump (it needs drift(quaternion, L, "
+                  "inverse principal inertia, h))");
+  return true;
+}
+
 template <class Shape, class Rotation, bool KeepPreviousLoads>
 struct clump_bodies {
+  static_assert(check_rotation_for<Shape, Rotation>());
   using traits = clump_traits<Shape>;
   using orientation_type = typename traits::orientation;
   using inverse_inertia_type = typename traits::inverse_inertia;
@@ -159,6 +199,24 @@ struct clump_bodies {
   }
   const inverse_inertia_type& inverse_inertia(std::uint32_t b) const noexcept {
     return classes[body_class[b]].inverse_inertia;
+  }
+
+  /// The unit orientation along `o` (throws invalid_parameter naming `where` for a bad one).
+  static orientation_type normalised_orientation(const std::string& where,
+                                                 const orientation_type& o) {
+    return traits::normalised(where, o);
+  }
+
+  /// Centres and radii of the elements of `shape` placed at `centre` with orientation `o`.
+  static std::vector<std::pair<vec3, double>> element_spheres(const Shape& shape,
+                                                              const vec3& centre,
+                                                              const orientation_type& o) {
+    std::vector<std::pair<vec3, double>> out;
+    const auto offsets = traits::offsets(shape);
+    const auto radii = traits::radii(shape);
+    for (std::size_t k = 0; k < offsets.size(); ++k)
+      out.emplace_back(traits::place(centre, o, offsets[k]), radii[k]);
+    return out;
   }
 
   /// The class of `shape` in a material of `density`, adding type and class when new.
@@ -361,6 +419,16 @@ struct clump_bodies {
   }
 
   void keep_previous_loads() noexcept { state::keep_previous_loads(force, torque, previous); }
+};
+
+template <class Rotation, bool KeepPreviousLoads>
+struct body_store_for<shape::axisymmetric_clump, Rotation, KeepPreviousLoads> {
+  using type = clump_bodies<shape::axisymmetric_clump, Rotation, KeepPreviousLoads>;
+};
+
+template <class Rotation, bool KeepPreviousLoads>
+struct body_store_for<shape::clump, Rotation, KeepPreviousLoads> {
+  using type = clump_bodies<shape::clump, Rotation, KeepPreviousLoads>;
 };
 
 }  // namespace pebble::state

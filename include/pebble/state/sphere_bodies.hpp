@@ -4,6 +4,8 @@
 #include <pebble/core/index_range.hpp>
 #include <pebble/core/inline.hpp>
 #include <pebble/core/vec3.hpp>
+#include <pebble/shape/sphere.hpp>
+#include <pebble/state/body_store.hpp>
 #include <pebble/state/reorder.hpp>
 
 #include <algorithm>
@@ -225,6 +227,11 @@ struct sphere_bodies {
   }
 
   void keep_previous_loads() noexcept { state::keep_previous_loads(force, torque, previous); }
+};
+
+template <class Rotation, bool KeepPreviousLoads>
+struct body_store_for<shape::sphere, Rotation, KeepPreviousLoads> {
+  using type = sphere_bodies<KeepPreviousLoads>;
 };
 
 }  // namespace pebble::state
