@@ -166,16 +166,18 @@ class hertz_baseline {
         const double mass_sum = inv_m_[i] + inv_m_[j];
         const double q = 1 / (dist * reach * mass_sum);
         const vec3 nrm = d * (reach * mass_sum * q);
-        const vec3 arm_i = (ri - 0.5 * overlap) * nrm, arm_j = arm_i - d;
-        const vec3 v_rel = (vi + wi.cross(arm_i)) - (v_[j] + w_[j].cross(arm_j));
-        const vec3 v_drift = (vdi + wdi.cross(arm_i)) - (v_drift_[j] + w_drift_[j].cross(arm_j));
+        // The arms l_i n and -l_j n lie along the normal: w x arm = l (w x n).
+        const double li = ri - 0.5 * overlap, lj = r_[j] - 0.5 * overlap;
+        const vec3 v_rel = (vi - v_[j]) + (li * wi + lj * w_[j]).cross(nrm);
+        const vec3 v_drift = (vdi - v_drift_[j]) + (li * wdi + lj * w_drift_[j]).cross(nrm);
         const vec3 force =
             hertz_mindlin(nrm, overlap, v_rel, v_drift, h, ri * r_[j] * dist * mass_sum * q,
                           dist * reach * q, pp_, spring_[s]);
         fi += force;
-        ti += arm_i.cross(force);
+        const vec3 turn = nrm.cross(force);
+        ti += li * turn;
         f_[j] -= force;
-        t_[j] -= arm_j.cross(force);
+        t_[j] -= -lj * turn;
       }
       f_[i] += fi;
       t_[i] += ti;

@@ -18,6 +18,7 @@
 #include <pebble/neighbor/cell_grid.hpp>
 #include <pebble/neighbor/verlet_list.hpp>
 #include <pebble/observe/energy_ledger.hpp>
+#include <pebble/simulation/contact_levers.hpp>
 #include <pebble/simulation/estimates.hpp>
 #include <pebble/simulation/scene_checks.hpp>
 #include <pebble/state/body_store.hpp>
@@ -881,8 +882,8 @@ class simulation {
                                  [[maybe_unused]] unsigned lane, detail::load_step step) {
     const auto& x = bodies_.element_positions();
     const auto& r = bodies_.element_radii();
-    [[maybe_unused]] const auto& drift_v = bodies_.drift_velocity();
-    [[maybe_unused]] const auto& drift_w = bodies_.drift_angular_velocity();
+    [[maybe_unused]] const state::drift_motion* drift = nullptr;
+    if constexpr (separate_drift) drift = bodies_.drift_motions();
     for (std::uint32_t ei = rows.first; ei < rows.last; ++ei) {
       const std::uint32_t begin = pair_list_.row_begin(ei), end = pair_list_.row_end(ei);
       if (begin == end) continue;
@@ -891,8 +892,8 @@ class simulation {
       const vec3 vi = bodies_.velocity[bi], wi = bodies_.angular_velocity[bi];
       [[maybe_unused]] vec3 drift_vi, drift_wi;
       if constexpr (separate_drift) {
-        drift_vi = drift_v[bi];
-        drift_wi = drift_w[bi];
+        drift_vi = drift[bi].velocity;
+        drift_wi = drift[bi].angular_velocity;
       }
       const double ri = r[ei], inv_mi = bodies_.inverse_mass[bi];
       const double inv_ii = bodies_.rolling_inverse_inertia(bi);
@@ -915,46 +916,45 @@ class simulation {
         const double mass_sum = inv_mi + bodies_.inverse_mass[bj];
         const double reciprocal = 1 / (distance * reach * mass_sum);
         const vec3 n = d * (reach * mass_sum * reciprocal);
-        const vec3 arm_i = element_arm(xi, centre_i, ri, overlap, n);
-        const vec3 arm_j = partner_arm(centre_i, arm_i, d, bj);
+        const auto levers = pair_levers(xi, centre_i, ri, r[ej], overlap, n, bj);
         const vec3& wj = bodies_.angular_velocity[bj];
-        detail::contact_frame frame{
-            n,
-            overlap,
-            (vi + wi.cross(arm_i)) - (bodies_.velocity[bj] + wj.cross(arm_j)),
-            vec3{},
-            ri * r[ej] * distance * mass_sum * reciprocal,
-            distance * reach * reciprocal,
-            wi,
-            wj,
-            vec3{},
-            vec3{},
-            inv_ii + bodies_.rolling_inverse_inertia(bj)};
+        detail::contact_frame frame{n,
+                                    overlap,
+                                    levers.relative_velocity(vi, wi, bodies_.velocity[bj], wj),
+                                    vec3{},
+                                    ri * r[ej] * distance * mass_sum * reciprocal,
+                                    distance * reach * reciprocal,
+                                    wi,
+                                    wj,
+                                    vec3{},
+                                    vec3{},
+                                    inv_ii + bodies_.rolling_inverse_inertia(bj)};
         if constexpr (separate_drift) {
-          const vec3& drift_wj = drift_w[bj];
+          const vec3& drift_wj = drift[bj].angular_velocity;
           frame.drift_velocity =
-              (drift_vi + drift_wi.cross(arm_i)) - (drift_v[bj] + drift_wj.cross(arm_j));
+              levers.relative_velocity(drift_vi, drift_wi, drift[bj].velocity, drift_wj);
           frame.drift_angular_velocity_i = drift_wi;
           frame.drift_angular_velocity_j = drift_wj;
         }
         const pair_entry& p = pairs_of_i[bodies_.material[bj]];
-        history_type copy;
-        history_type& history =
-            Commit ? pair_list_.history(slot) : (copy = pair_list_.history(slot));
+        history_type& stored = pair_list_.history(slot);
+        [[maybe_unused]] history_type copy;
+        if constexpr (!Commit) copy = stored;
+        history_type& history = Commit ? stored : copy;
         const detail::contact_loads loads =
             detail::resolve_contact<separate_drift>(contact_, rolling_, frame, p, history, step);
         force_i += loads.force_on_i;
-        torque_i += arm_i.cross(loads.force_on_i);
-        vec3 taken_from_j = arm_j.cross(loads.force_on_i);  // the torque j loses
+        auto [torque_on_i, taken_from_j] = levers.torques(loads.force_on_i);  // j loses the second
+        torque_i += torque_on_i;
         if constexpr (rolling_model::active) {
           torque_i += loads.rolling.on_i;
           taken_from_j -= loads.rolling.on_j;
         }
         out.subtract(bj, loads.force_on_i, taken_from_j);
         if constexpr (has_energy_ledger)
-          ledger_.record(lane, {bi, bj, centre_i + arm_i, n, vec3::Zero(), loads.law.normal,
-                                loads.law.normal_elastic, loads.law.tangential, loads.rolling.on_i,
-                                loads.rolling.on_j});
+          ledger_.record(lane, {bi, bj, centre_i + levers.arm_i(), n, vec3::Zero(),
+                                loads.law.normal, loads.law.normal_elastic, loads.law.tangential,
+                                loads.rolling.on_i, loads.rolling.on_j});
       }
       out.force[bi] += force_i;
       out.torque[bi] += torque_i;
@@ -973,14 +973,17 @@ class simulation {
       return (element - centre) + (radius - 0.5 * overlap) * n;
   }
 
-  /// Lever arm of body j to the contact point, given i's arm and d = x_j - x_i, the offset of
-  /// the element centres.
-  vec3 partner_arm([[maybe_unused]] const vec3& centre_i, const vec3& arm_i, const vec3& d,
+  /// The lever arms of a pair contact between element i (at xi, of body centre centre_i) and
+  /// an element of body bj (contact_levers.hpp).
+  auto pair_levers([[maybe_unused]] const vec3& xi, [[maybe_unused]] const vec3& centre_i,
+                   double ri, double rj, double overlap, const vec3& n,
                    [[maybe_unused]] std::uint32_t bj) const noexcept {
-    if constexpr (shape_type::single_element)
-      return arm_i - d;
-    else
-      return (centre_i + arm_i) - bodies_.position[bj];
+    if constexpr (shape_type::single_element) {
+      return detail::sphere_levers{n, ri - 0.5 * overlap, rj - 0.5 * overlap};
+    } else {
+      const vec3 arm_i = element_arm(xi, centre_i, ri, overlap, n);
+      return detail::element_levers{arm_i, (centre_i + arm_i) - bodies_.position[bj]};
+    }
   }
 
   template <bool Commit, class Set>
@@ -988,8 +991,8 @@ class simulation {
                                  detail::load_step step) {
     const auto& x = bodies_.element_positions();
     const auto& r = bodies_.element_radii();
-    [[maybe_unused]] const auto& drift_v = bodies_.drift_velocity();
-    [[maybe_unused]] const auto& drift_w = bodies_.drift_angular_velocity();
+    [[maybe_unused]] const state::drift_motion* drift = nullptr;
+    if constexpr (separate_drift) drift = bodies_.drift_motions();
     for (std::size_t w = 0; w < set.walls.size(); ++w) {
       const auto& wall = set.walls[w];
       auto& candidates = set.candidates[w];
@@ -1022,12 +1025,15 @@ class simulation {
                                     wall_spin,
                                     bodies_.rolling_inverse_inertia(b)};
         if constexpr (separate_drift) {
-          frame.drift_velocity = drift_v[b] + drift_w[b].cross(arm) - wall_velocity;
-          frame.drift_angular_velocity_i = drift_w[b];
+          frame.drift_velocity =
+              drift[b].velocity + drift[b].angular_velocity.cross(arm) - wall_velocity;
+          frame.drift_angular_velocity_i = drift[b].angular_velocity;
         }
         const pair_entry& p = pairs_(bodies_.material[b], set.material[w]);
-        history_type copy;
-        history_type& history = Commit ? candidates.history(k) : (copy = candidates.history(k));
+        history_type& stored = candidates.history(k);
+        [[maybe_unused]] history_type copy;
+        if constexpr (!Commit) copy = stored;
+        history_type& history = Commit ? stored : copy;
         const detail::contact_loads loads =
             detail::resolve_contact<separate_drift>(contact_, rolling_, frame, p, history, step);
         out.force[b] += loads.force_on_i;

@@ -291,18 +291,9 @@ struct clump_bodies {
     }
   }
 
-  /// The velocities that moved the positions in the last drift.
-  const std::vector<vec3>& drift_velocity() const noexcept {
-    if constexpr (separate_drift)
-      return drifted.velocity;
-    else
-      return velocity;
-  }
-  const std::vector<vec3>& drift_angular_velocity() const noexcept {
-    if constexpr (separate_drift)
-      return drifted.angular_velocity;
-    else
-      return angular_velocity;
+  /// The velocities that moved the positions in the last drift (kept when separate_drift).
+  const drift_motion* drift_motions() const noexcept requires separate_drift {
+    return drifted.motion.data();
   }
 
   vec3 angular_velocity_of(std::uint32_t b) const noexcept {
@@ -354,8 +345,7 @@ struct clump_bodies {
       position[b] += h * velocity[b];
       angular_velocity[b] = angular_velocity_of(b);
       if constexpr (separate_drift) {
-        drifted.velocity[b] = velocity[b];
-        drifted.angular_velocity[b] = angular_velocity[b];
+        drifted.motion[b] = {velocity[b], angular_velocity[b]};
       }
       place_elements(b);
     }
@@ -382,9 +372,8 @@ struct clump_bodies {
       const vec3 l = angular_momentum[b] + after * torque[b];
       const auto frame = traits::frame_of(orientation[b]);
       if constexpr (separate_drift) {
-        drifted.velocity[b] = half;
-        drifted.angular_velocity[b] =
-            traits::velocity_in(frame, angular_momentum[b], inverse_inertia(b));
+        drifted.motion[b] = {half,
+                             traits::velocity_in(frame, angular_momentum[b], inverse_inertia(b))};
       }
       position[b] = x;
       velocity[b] = v;

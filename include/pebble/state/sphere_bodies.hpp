@@ -27,9 +27,13 @@ struct previous_loads<false> {};
 /// which loads are evaluated (those that keep the previous loads): the contact springs advance
 /// with the velocities that moved the positions, not the predicted ones. Other integrators
 /// drift with the velocities they evaluate at.
+/// One body's v and w in the last drift, side by side: a contact reads both of its partner.
+struct drift_motion {
+  vec3 velocity, angular_velocity;
+};
 template <bool Keep>
 struct drift_velocities {
-  std::vector<vec3> velocity, angular_velocity;
+  std::vector<drift_motion> motion;
 };
 template <>
 struct drift_velocities<false> {};
@@ -42,8 +46,7 @@ void reorder_loads(const std::vector<std::uint32_t>& old_of_new, std::vector<vec
                    drift_velocities<Keep>& drifted) {
   reorder(old_of_new, force, torque);
   if constexpr (Keep)
-    reorder(old_of_new, previous.force, previous.torque, drifted.velocity,
-            drifted.angular_velocity);
+    reorder(old_of_new, previous.force, previous.torque, drifted.motion);
 }
 
 /// A new body's loads start at zero; its drift velocities are its velocities.
@@ -55,8 +58,7 @@ void add_loads(std::vector<vec3>& force, std::vector<vec3>& torque, previous_loa
   if constexpr (Keep) {
     previous.force.push_back(vec3::Zero());
     previous.torque.push_back(vec3::Zero());
-    drifted.velocity.push_back(v);
-    drifted.angular_velocity.push_back(w);
+    drifted.motion.push_back({v, w});
   }
 }
 
@@ -131,18 +133,9 @@ struct sphere_bodies {
   double mass(std::uint32_t b) const noexcept { return 1 / inverse_mass[b]; }
   double moment_of_inertia(std::uint32_t b) const noexcept { return 1 / inverse_inertia[b]; }
 
-  /// The velocities that moved the positions in the last drift.
-  const std::vector<vec3>& drift_velocity() const noexcept {
-    if constexpr (separate_drift)
-      return drifted.velocity;
-    else
-      return velocity;
-  }
-  const std::vector<vec3>& drift_angular_velocity() const noexcept {
-    if constexpr (separate_drift)
-      return drifted.angular_velocity;
-    else
-      return angular_velocity;
+  /// The velocities that moved the positions in the last drift (kept when separate_drift).
+  const drift_motion* drift_motions() const noexcept requires separate_drift {
+    return drifted.motion.data();
   }
 
   const vec3& angular_velocity_of(std::uint32_t b) const noexcept { return angular_velocity[b]; }
@@ -181,8 +174,7 @@ struct sphere_bodies {
     for (std::uint32_t i = r.first; i < r.last; ++i) {
       position[i] += h * velocity[i];
       if constexpr (separate_drift) {
-        drifted.velocity[i] = velocity[i];
-        drifted.angular_velocity[i] = angular_velocity[i];
+        drifted.motion[i] = {velocity[i], angular_velocity[i]};
       }
     }
   }
@@ -214,8 +206,7 @@ struct sphere_bodies {
       velocity[i] = v + after * a;
       if constexpr (separate_drift) {
         const vec3 alpha = inverse_inertia[i] * torque[i];
-        drifted.velocity[i] = v;
-        drifted.angular_velocity[i] = angular_velocity[i] + before * alpha;
+        drifted.motion[i] = {v, angular_velocity[i] + before * alpha};
         angular_velocity[i] += spin_time * alpha;
       } else {
         angular_velocity[i] += spin_time * inverse_inertia[i] * torque[i];
