@@ -108,6 +108,18 @@ TEST_CASE("effective moduli and damping follow docs/physics/contact.md") {
   CHECK_FALSE(edem.plastic);
 }
 
+TEST_CASE("a damping rule outside the enumeration is refused, naming the law") {
+  const test::glass_and_wall m;
+  const auto bad = static_cast<contact::damping_rule>(7);
+  CHECK(contains(message_of([&] { simulation<plane_config> sim(m.mats, {.damping = bad}); }),
+                 "contact::hertz_mindlin.damping = 7 is not a damping_rule"));
+  CHECK(contains(message_of([&] {
+                   simulation<hookean_config> sim(
+                       m.mats, contact::hookean{.normal_stiffness = 1e5, .damping = bad});
+                 }),
+                 "contact::hookean.damping = 7 is not a damping_rule"));
+}
+
 TEST_CASE("a rigid material is for walls only") {
   materials mats;
   const auto glass = mats.add({.density = 2500, .young_modulus = 6e10, .poisson_ratio = 0.25});

@@ -33,12 +33,7 @@ struct hertz_mindlin {
     bool plastic = false;           ///< e = 0 with achieved_restitution
   };
 
-  void validate() const {
-    if (damping != damping_rule::achieved_restitution && damping != damping_rule::edem_formula)
-      throw invalid_parameter(
-          pebble::detail::concat("contact::hertz_mindlin.damping = ", static_cast<int>(damping),
-                                 " is not a damping_rule (achieved_restitution or edem_formula)"));
-  }
+  void validate() const { require_damping_rule("contact::hertz_mindlin.damping", damping); }
 
   coefficients derive(const resolved_material& a, const resolved_material& b,
                       const pair_parameters& p) const {

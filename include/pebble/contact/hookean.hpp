@@ -54,10 +54,7 @@ struct hookean {
           ", design_speed = ", design_speed, "; exactly one must be set, in (0, inf)"));
     pebble::detail::require_positive("contact::hookean.tangential_stiffness_ratio",
                                      tangential_stiffness_ratio);
-    if (damping != damping_rule::achieved_restitution && damping != damping_rule::edem_formula)
-      throw invalid_parameter(
-          pebble::detail::concat("contact::hookean.damping = ", static_cast<int>(damping),
-                                 " is not a damping_rule (achieved_restitution or edem_formula)"));
+    require_damping_rule("contact::hookean.damping", damping);
   }
 
   coefficients derive(const resolved_material& a, const resolved_material& b,

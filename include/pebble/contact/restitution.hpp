@@ -19,6 +19,7 @@
 #include <cmath>
 #include <mutex>
 #include <numbers>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -41,6 +42,14 @@ struct normal_law_form {
 };
 inline constexpr normal_law_form linear_form{1.0, 0.0};
 inline constexpr normal_law_form hertz_form{1.5, 0.25};
+
+/// Throws invalid_parameter unless `rule` is one of the damping rules; `name` is the parameter.
+inline void require_damping_rule(std::string_view name, damping_rule rule) {
+  if (rule != damping_rule::achieved_restitution && rule != damping_rule::edem_formula)
+    throw invalid_parameter(
+        pebble::detail::concat(name, " = ", static_cast<int>(rule),
+                               " is not a damping_rule (achieved_restitution or edem_formula)"));
+}
 
 /// beta of EDEM's formula, in [-1, 0]; -1 at e = 0 (the limit of the formula).
 inline double edem_damping_ratio(double restitution) noexcept {
