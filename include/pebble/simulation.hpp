@@ -13,7 +13,6 @@
 #include <pebble/detail/config_check.hpp>
 #include <pebble/detail/contact_kernel.hpp>
 #include <pebble/detail/particle_numbering.hpp>
-#include <pebble/detail/thread_team.hpp>
 #include <pebble/detail/wall_store.hpp>
 #include <pebble/neighbor/cell_grid.hpp>
 #include <pebble/neighbor/verlet_list.hpp>
@@ -21,6 +20,7 @@
 #include <pebble/simulation/contact_levers.hpp>
 #include <pebble/simulation/estimates.hpp>
 #include <pebble/simulation/scene_checks.hpp>
+#include <pebble/simulation/work_split.hpp>
 #include <pebble/state/body_store.hpp>
 #include <pebble/state/reorder.hpp>
 #include <pebble/state/sphere_bodies.hpp>
@@ -201,11 +201,11 @@ class simulation {
     if (n < 1 || n > max_threads)
       throw invalid_parameter(
           detail::concat("threads: ", n, " is outside the allowed range [1, ", max_threads, "]"));
-    if (n == team_.size()) return;
-    team_.resize(n);
+    if (n == work_.threads()) return;
+    work_.resize(n);
     share_work();
   }
-  unsigned threads() const noexcept { return team_.size(); }
+  unsigned threads() const noexcept { return work_.threads(); }
 
   /// Where warnings go; the default writes them to std::cerr.
   void on_warning(std::function<void(const std::string&)> handler) { warn_ = std::move(handler); }
@@ -447,11 +447,11 @@ class simulation {
         if constexpr (keeps_previous_loads) predict(after);
       } else {
         s.for_bodies([&](index_range r, unsigned t) {
-          s.shares_[t].report =
+          s.work_.share(t).report =
               s.bodies_.advance(before, drift_time, after, s.gravity_, s.reference_positions_, r);
         });
         s.moved_ = {};
-        for (const work_share& share : s.shares_) s.moved_.merge(share.report);
+        for (const auto& share : s.work_.shares()) s.moved_.merge(share.report);
         s.move_walls(drift_time);
         s.displacement_known_ = true;
       }
@@ -608,123 +608,41 @@ class simulation {
       for (auto& candidates : set.candidates) candidates.renumber(new_of_old);
     });
     numbering_.reorder(old_of_new);
-    for (work_share& share : shares_) share.contact_seconds = 0;  // timed in the old order
+    work_.forget_timings();  // timed in the old order
     last_sort_ = steps_;
   }
 
-  struct overlap_violation {
-    bool found = false;
-    std::uint32_t i = 0, j = 0;
-    double overlap = 0, limit = 0;
-  };
-
-  /// A load on a body of a later thread, added to it after the contact pass.
-  struct spilled_load {
-    std::uint32_t body;
-    vec3 force, torque;
-  };
-
-  /// What thread t owns: a range of bodies, the neighbour-list rows of their elements and the
-  /// wall contacts of those elements. A row's partners j > i may belong to bodies of later
-  /// threads; the loads on those are spilled. Bodies are split where the work (see share_work)
-  /// is shared out evenly; bodies stored in spatial order (the usual way scenes are filled)
-  /// keep the spills few.
-  struct alignas(64) work_share {  // a cache line of its own: each thread writes its share
-    index_range bodies, elements;
-    double contact_seconds = 0;        ///< time in the contact pass since the last split
-    std::vector<spilled_load> spills;  ///< capacity: the share's candidates on later bodies
-    overlap_violation pair_violation, wall_violation;
-    typename bodies_type::advance_report report;
-  };
+  using overlap_violation = detail::overlap_violation;
+  using load_target = detail::load_target;
+  using work_share = typename detail::work_split<typename bodies_type::advance_report>::share_type;
 
   /// Runs task(t) for every thread t.
   template <class Task>
   void in_parallel(Task& task) {
-    team_.run(task);
+    work_.in_parallel(task);
   }
 
-  /// Calls f(bodies, t) on every thread t with an even share of the bodies: the body passes
-  /// cost the same for every body, unlike the contact pass, whose split (share_work) follows
-  /// its measured time (in a pour onto a floor the bottom bodies carry the contacts, and the
-  /// contact split left the thread above them most of the bodies). After a contact pass whose
-  /// spilled loads are still to be added, each thread first adds those on its share: one task
-  /// instead of two.
+  /// Calls f(bodies, t) on every thread t with an even share of the bodies, after adding the
+  /// spills of the last contact pass if still pending (simulation/work_split.hpp).
   template <class F>
   void for_bodies(F&& f) {
-    const auto bodies = static_cast<std::uint32_t>(bodies_.size());
-    const bool gather = spills_pending_;
-    auto task = [&](unsigned t) {
-      const index_range r = share_of(bodies, threads(), t);
-      if (gather) gather_spills(r);
-      f(r, t);
-    };
-    in_parallel(task);
-    spills_pending_ = false;
+    work_.for_bodies(static_cast<std::uint32_t>(bodies_.size()), bodies_.force.data(),
+                     bodies_.torque.data(), f);
   }
 
   /// Adds the loads that the last contact pass spilled, if still pending.
   void gather_pending_spills() {
-    if (spills_pending_) for_bodies([](index_range, unsigned) {});
+    work_.gather_pending(static_cast<std::uint32_t>(bodies_.size()), bodies_.force.data(),
+                         bodies_.torque.data());
   }
 
-  /// Load evaluations between two splits of the work when the lists are not rebuilt.
-  static constexpr std::uint32_t evaluations_per_split = 64;
-
-  /// Splits the bodies between the threads. The contact pass is most of a step, and its cost
-  /// per body varies across a bed (a touching contact costs several times a mere candidate), so
-  /// the split follows the measured time: each thread's contact time since the last split,
-  /// spread evenly over its bodies, gives a cost per body, and the new boundaries share that
-  /// cost out evenly. The first split, and one after bodies were added, is even in bodies.
-  /// Runs after every list build, every evaluations_per_split evaluations and on a change of
-  /// thread count.
+  /// Splits the bodies between the threads (simulation/work_split.hpp) and sizes the walls'
+  /// per-thread forces. Runs after every list build, every work_split::evaluations_per_split evaluations
+  /// and on a change of thread count.
   void share_work() {
-    gather_pending_spills();  // they belong to the shares about to change
-    const auto bodies = static_cast<std::uint32_t>(bodies_.size());
-    const auto rows = static_cast<std::uint32_t>(pair_list_.rows());
-    double measured = 0;
-    bool timed = shares_.size() == threads() && shares_.back().bodies.last == bodies;
-    for (const work_share& share : shares_) {
-      measured += share.contact_seconds;
-      timed = timed && share.contact_seconds > 0;
-    }
-    std::vector<std::uint32_t>& cuts = cuts_;
-    cuts.assign(threads() + 1, bodies);
-    for (unsigned k = 0; k < threads(); ++k) {
-      if (!timed) {
-        cuts[k] = share_of(bodies, threads(), k).first;
-        continue;
-      }
-      double before = 0;  // time of the shares wholly below the k-th cut
-      const double target = measured * k / threads();
-      for (const work_share& share : shares_) {
-        if (before + share.contact_seconds >= target) {
-          const double fraction = (target - before) / share.contact_seconds;
-          cuts[k] = share.bodies.first + static_cast<std::uint32_t>(std::lround(
-                                             fraction * (share.bodies.last - share.bodies.first)));
-          break;
-        }
-        before += share.contact_seconds;
-      }
-    }
-    shares_.resize(threads());
-    auto split = [&](unsigned t) {
-      work_share& share = shares_[t];
-      share.bodies = {cuts[t], std::max(cuts[t], cuts[t + 1])};
-      share.elements = {bodies_.first_element(share.bodies.first),
-                        bodies_.first_element(share.bodies.last)};
-      share.contact_seconds = 0;
-      std::size_t spills = 0;  // the last share (the only one of a single thread) never spills
-      if (share.bodies.last < bodies)
-        for (std::uint32_t e = share.elements.first; e < std::min(share.elements.last, rows); ++e)
-          for (std::uint32_t slot = pair_list_.row_begin(e); slot < pair_list_.row_end(e); ++slot)
-            spills += bodies_.body_of(pair_list_.neighbor(slot)) >= share.bodies.last;
-      share.spills.clear();
-      share.spills.reserve(spills);  // so that the contact pass never allocates
-    };
-    in_parallel(split);
+    work_.split(bodies_, pair_list_, bodies_.force.data(), bodies_.torque.data());
     walls_.for_each_set(
         [&](auto& set) { set.thread_force.assign(threads() * set.walls.size(), vec3::Zero()); });
-    evaluations_since_split_ = 0;
   }
 
   void move_walls(double h) noexcept {
@@ -780,25 +698,6 @@ class simulation {
     v = {true, i, j, overlap, overlap_limit_ * smaller_radius};
   }
 
-  /// Where a thread's contact loops add their loads: the bodies' arrays for its own bodies,
-  /// its spills for later ones.
-  struct load_target {
-    vec3* force;
-    vec3* torque;
-    std::uint32_t own_end;  ///< loads on bodies from here on are spilled
-    std::vector<spilled_load>* spills;
-
-    /// Takes f and t from the loads of body b (j's side of a pair).
-    void subtract(std::uint32_t b, const vec3& f, const vec3& t) const noexcept {
-      if (b < own_end) [[likely]] {
-        force[b] -= f;
-        torque[b] -= t;
-      } else {
-        spills->push_back({b, -f, -t});  // within the reserved capacity
-      }
-    }
-  };
-
   /// When the loads spilled between threads are added: at once, or by the next body pass of the
   /// step (for_bodies), which then needs no task of its own.
   enum class spill_gathering { now, with_next_body_pass };
@@ -807,12 +706,12 @@ class simulation {
   /// history_step; without, they are read and left as they are.
   template <bool Commit>
   void evaluate_loads(detail::load_step step, spill_gathering gathering = spill_gathering::now) {
-    if (threads() > 1 && ++evaluations_since_split_ > evaluations_per_split) share_work();
+    if (work_.split_due()) share_work();
     bodies_.keep_previous_loads();
     ledger_.clear_records(threads());
     auto contacts = [&](unsigned t) { evaluate_contacts<Commit>(t, step); };
     in_parallel(contacts);
-    spills_pending_ = threads() > 1;
+    work_.contact_pass_done();
     if (gathering == spill_gathering::now) gather_pending_spills();
     walls_.for_each_set([&](auto& set) {
       const std::size_t walls = set.walls.size();
@@ -824,16 +723,16 @@ class simulation {
     loads_stale_ = false;
     // One thread visits all pairs before the walls; reporting the first pair violation in
     // thread order before any wall one names the contact a single thread would.
-    for (const work_share& share : shares_)
+    for (const work_share& share : work_.shares())
       if (share.pair_violation.found) report_overlap(share.pair_violation);
-    for (const work_share& share : shares_)
+    for (const work_share& share : work_.shares())
       if (share.wall_violation.found) report_overlap(share.wall_violation);
   }
 
   /// Thread t's contacts: the rows and wall candidates of its elements.
   template <bool Commit>
   void evaluate_contacts(unsigned t, detail::load_step step) {
-    work_share& share = shares_[t];
+    work_share& share = work_.share(t);
     const bool timed = threads() > 1;  // the times only steer the split between threads
     const auto start =
         timed ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point{};
@@ -850,18 +749,6 @@ class simulation {
     if (timed)
       share.contact_seconds +=
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  }
-
-  /// Adds the loads spilled onto the bodies of r, from every thread's list in thread order (a
-  /// body's spills come from the threads before its owner in the contact split; r need not be
-  /// a share of that split).
-  PEBBLE_HOT void gather_spills(index_range r) noexcept {
-    for (const work_share& share : shares_)
-      for (const spilled_load& s : share.spills)
-        if (s.body >= r.first && s.body < r.last) {
-          bodies_.force[s.body] += s.force;
-          bodies_.torque[s.body] += s.torque;
-        }
   }
 
   [[noreturn]] void report_overlap(const overlap_violation& violation) const {
@@ -1106,11 +993,8 @@ class simulation {
   std::uint64_t sort_interval_ = 1000;
   std::optional<std::uint64_t> last_sort_;  ///< the step of the last sort; none yet
   typename bodies_type::advance_report moved_;
-  // Threads: the team (none for one thread) and what each thread owns.
-  detail::team_handle team_;
-  std::vector<work_share> shares_{1};
-  std::vector<std::uint32_t> cuts_;  // share_work's boundaries, kept to reuse the buffer
-  std::uint32_t evaluations_since_split_ = 0;
+  // Threads: the team (none for one thread), what each thread owns, the spills.
+  detail::work_split<typename bodies_type::advance_report> work_;
   bool displacement_known_ = false;
   detail::scene_checks checks_;
   std::function<void(const std::string&)> warn_;
@@ -1125,8 +1009,7 @@ class simulation {
   std::uint64_t list_builds_ = 0;
   bool lists_stale_ = true;
   bool loads_stale_ = true;
-  bool ledger_stale_ = true;     ///< the ledger restarts at the next step
-  bool spills_pending_ = false;  ///< the last contact pass's spills are not yet added
+  bool ledger_stale_ = true;  ///< the ledger restarts at the next step
   bool step_checked_ = false;
 };
 
