@@ -637,8 +637,8 @@ class simulation {
   }
 
   /// Splits the bodies between the threads (simulation/work_split.hpp) and sizes the walls'
-  /// per-thread forces. Runs after every list build, every work_split::evaluations_per_split evaluations
-  /// and on a change of thread count.
+  /// per-thread forces. Runs after every list build, every work_split::evaluations_per_split
+  /// evaluations and on a change of thread count.
   void share_work() {
     work_.split(bodies_, pair_list_, bodies_.force.data(), bodies_.torque.data());
     walls_.for_each_set(

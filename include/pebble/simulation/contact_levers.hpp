@@ -30,16 +30,16 @@ struct sphere_levers {
 
 /// Arms of two clump elements, general vectors from their bodies' centres.
 struct element_levers {
-  vec3 arm_i_, arm_j;
+  vec3 from_i, from_j;  ///< the arms from i's and from j's centre
 
   vec3 relative_velocity(const vec3& vi, const vec3& wi, const vec3& vj,
                          const vec3& wj) const noexcept {
-    return (vi + wi.cross(arm_i_)) - (vj + wj.cross(arm_j));
+    return (vi + wi.cross(from_i)) - (vj + wj.cross(from_j));
   }
   std::pair<vec3, vec3> torques(const vec3& f) const noexcept {
-    return {arm_i_.cross(f), arm_j.cross(f)};
+    return {from_i.cross(f), from_j.cross(f)};
   }
-  vec3 arm_i() const noexcept { return arm_i_; }
+  vec3 arm_i() const noexcept { return from_i; }
 };
 
 }  // namespace pebble::detail
