@@ -38,25 +38,32 @@ struct contact_loads {
   rolling::torque rolling;  ///< zero when the model is inactive
 };
 
-/// The loads of one contact. The tangential springs advance by the sliding since the last
-/// evaluation: the tangential part of the drift velocity times the history step, so that a
-/// spring follows the positions as the integrator moved them (with SeparateDrift false the
-/// evaluation's own velocities are those that moved the positions).
+/// What the contact law sees of a frame: the relative velocity split along the normal and
+/// across it, and the tangential spring's increment, the sliding since the last evaluation: the
+/// tangential part of the drift velocity times the history step, so that a spring follows the
+/// positions as the integrator moved them (with SeparateDrift false the evaluation's own
+/// velocities are those that moved the positions).
+template <bool SeparateDrift>
+inline contact::geometry geometry_of(const contact_frame& f, double history_step) noexcept {
+  const double normal_speed = f.relative_velocity.dot(f.normal);
+  const vec3 tangential_velocity = f.relative_velocity - normal_speed * f.normal;
+  vec3 sliding;
+  if constexpr (SeparateDrift)
+    sliding = history_step * tangential_part(f.drift_velocity, f.normal);
+  else
+    sliding = history_step * tangential_velocity;
+  return {f.normal, f.overlap,          normal_speed,    tangential_velocity,
+          sliding,  f.effective_radius, f.effective_mass};
+}
+
+/// The loads of one contact; its histories advance by step.history_step.
 template <bool SeparateDrift, class Contact, class Rolling>
 inline contact_loads resolve_contact(const Contact& law, const Rolling& rolling_model,
                                      const contact_frame& f,
                                      const pair_constants<Contact, Rolling>& p,
                                      contact_history<Contact, Rolling>& history,
                                      load_step step) noexcept {
-  const double normal_speed = f.relative_velocity.dot(f.normal);
-  const vec3 tangential_velocity = f.relative_velocity - normal_speed * f.normal;
-  vec3 sliding;
-  if constexpr (SeparateDrift)
-    sliding = step.history_step * tangential_part(f.drift_velocity, f.normal);
-  else
-    sliding = step.history_step * tangential_velocity;
-  const contact::geometry g{f.normal, f.overlap,          normal_speed,    tangential_velocity,
-                            sliding,  f.effective_radius, f.effective_mass};
+  const contact::geometry g = geometry_of<SeparateDrift>(f, step.history_step);
   contact_loads loads;
   loads.law = law.evaluate(g, p.contact, history.contact, step.time_step);
   loads.force_on_i = loads.law.tangential - loads.law.normal * f.normal;

@@ -5,6 +5,8 @@
 #include <pebble/core/vec3.hpp>
 #include <pebble/neighbor/wall_list.hpp>
 
+#include <algorithm>
+#include <cstddef>
 #include <cstdint>
 #include <tuple>
 #include <type_traits>
@@ -25,7 +27,7 @@ struct wall_set {
   using kind = Kind;
   std::vector<Kind> walls;
   std::vector<std::uint32_t> material;
-  std::vector<vec3> force;  ///< total force the elements exert on each wall
+  std::vector<vec3> force;         ///< total force the elements exert on each wall
   std::vector<vec3> thread_force;  ///< each thread's part of it: thread t, wall w at t * walls + w
   std::vector<neighbor::wall_list<History>> candidates;
 };
@@ -48,6 +50,36 @@ struct wall_store<History, walls<Kinds...>> {
   void for_each_set(F&& f) const {
     std::apply([&](const auto&... s) { (f(s), ...); }, sets);
   }
+  /// Moves every wall by its motion over h; returns a bound on every wall's travel (the
+  /// largest), which is all the neighbour lists' skin test needs.
+  double advance(double h) noexcept {
+    double fastest = 0;
+    for_each_set([&](auto& set) {
+      for (auto& w : set.walls) {
+        fastest = std::max(fastest, w.displacement(h));
+        w.advance(h);
+      }
+    });
+    return fastest;
+  }
+
+  /// Gives each of `threads` threads its own zeroed force per wall.
+  void share_forces(unsigned threads) {
+    for_each_set(
+        [&](auto& set) { set.thread_force.assign(threads * set.walls.size(), vec3::Zero()); });
+  }
+
+  /// Each wall's force: the sum of the threads' parts, in thread order.
+  void gather_forces(unsigned threads) noexcept {
+    for_each_set([&](auto& set) {
+      const std::size_t walls = set.walls.size();
+      for (std::size_t w = 0; w < walls; ++w) {
+        set.force[w] = set.thread_force[w];
+        for (unsigned t = 1; t < threads; ++t) set.force[w] += set.thread_force[t * walls + w];
+      }
+    });
+  }
+
   template <class Kind>
   wall_set<Kind, History>& get() noexcept {
     return std::get<wall_set<Kind, History>>(sets);

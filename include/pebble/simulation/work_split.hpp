@@ -12,6 +12,7 @@
 #include <pebble/detail/thread_team.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -101,9 +102,26 @@ class work_split {
     pending_ = false;
   }
 
-  /// A contact pass has filled the spill lists: they are pending until a body pass or
-  /// gather_pending adds them.
-  void contact_pass_done() noexcept { pending_ = threads() > 1; }
+  /// Runs task(share, t) on every thread t: the contact pass of a load evaluation. Each
+  /// share's spills and overlap violations start empty; with several threads its time is
+  /// measured (the times steer the next split). The spills are then pending until a body pass
+  /// or gather_pending adds them.
+  template <class Task>
+  void contact_pass(Task&& task) {
+    const bool timed = threads() > 1;
+    auto run = [&](unsigned t) {
+      using clock = std::chrono::steady_clock;
+      share_type& share = shares_[t];
+      const clock::time_point start = timed ? clock::now() : clock::time_point{};
+      share.spills.clear();
+      share.pair_violation = share.wall_violation = {};
+      task(share, t);
+      if (timed)
+        share.contact_seconds += std::chrono::duration<double>(clock::now() - start).count();
+    };
+    in_parallel(run);
+    pending_ = timed;
+  }
 
   /// Adds the pending spills at once, if any.
   void gather_pending(std::uint32_t bodies, vec3* force, vec3* torque) {

@@ -1,0 +1,95 @@
+#pragma once
+// The moves an integrator composes a step from (integrate/concept.hpp) on the parts it is given:
+// the bodies, the walls, the neighbour tracker (told how far things moved), the work split
+// (which shares the body passes out between threads) and the energy ledger. A load evaluation
+// is the caller's: `evaluate(history_step)`.
+#include <pebble/core/index_range.hpp>
+#include <pebble/core/vec3.hpp>
+
+#include <cstdint>
+
+namespace pebble::detail {
+
+template <class Bodies>
+double rotational_energy(const Bodies& bodies) noexcept {
+  double e = 0;
+  for (std::uint32_t i = 0; i < bodies.size(); ++i) e += bodies.rotational_energy(i);
+  return e;
+}
+
+template <class Bodies>
+double kinetic_energy(const Bodies& bodies) noexcept {
+  double e = 0;
+  for (std::uint32_t i = 0; i < bodies.size(); ++i)
+    e += 0.5 * bodies.mass(i) * bodies.velocity[i].squaredNorm() + bodies.rotational_energy(i);
+  return e;
+}
+
+/// Calls f(bodies, t) on every thread t with an even share of the bodies, after adding the
+/// spills of the last contact pass if still pending (simulation/work_split.hpp).
+template <class Work, class Bodies, class F>
+void for_bodies(Work& work, Bodies& bodies, F&& f) {
+  work.for_bodies(static_cast<std::uint32_t>(bodies.size()), bodies.force.data(),
+                  bodies.torque.data(), f);
+}
+
+/// KeepsPreviousLoads: the integrator predicts velocities and corrects them after the next
+/// evaluation (integrate::Integrator::keeps_previous_loads).
+template <bool KeepsPreviousLoads, class Bodies, class Walls, class Tracker, class Work,
+          class Ledger, class Evaluate>
+struct system {
+  Bodies& bodies;
+  Walls& walls;
+  Tracker& neighbors;
+  Work& work;
+  Ledger& ledger;
+  const vec3& gravity;
+  Evaluate evaluate;  ///< evaluate(history_step): the loads of the current state
+
+  void kick(double h) {
+    for_bodies(work, bodies, [&](index_range r, unsigned) { bodies.kick(h, gravity, r); });
+    ledger.account_kick(bodies, gravity, h);
+  }
+  void drift(double h) {
+    const auto turn_and_move = [&] {
+      for_bodies(work, bodies, [&](index_range r, unsigned) { bodies.drift(h, r); });
+    };
+    if constexpr (Ledger::enabled && Bodies::has_orientation) {
+      // Turning at fixed L changes the rotational energy only by the scheme's error.
+      const double before = rotational_energy(bodies);
+      turn_and_move();
+      ledger.add_rotation_drift(rotational_energy(bodies) - before);
+    } else {
+      turn_and_move();
+    }
+    neighbors.walls_moved(walls.advance(h));
+  }
+  void predict(double h) requires KeepsPreviousLoads {
+    for_bodies(work, bodies, [&](index_range r, unsigned) { bodies.kick(h, gravity, r); });
+  }
+  void advance(double before, double drift_time, double after) {
+    if constexpr (Ledger::enabled) {  // the ledger needs the positions of the first kick
+      kick(before);
+      drift(drift_time);
+      if constexpr (KeepsPreviousLoads) predict(after);
+    } else {
+      const auto& reference = neighbors.reference_positions();
+      for_bodies(work, bodies, [&](index_range r, unsigned t) {
+        work.share(t).report = bodies.advance(before, drift_time, after, gravity, reference, r);
+      });
+      typename Bodies::advance_report moved;
+      for (const auto& share : work.shares()) moved.merge(share.report);
+      neighbors.measured(moved);
+      neighbors.walls_moved(walls.advance(drift_time));
+    }
+  }
+  /// Loads at the current state; the contact histories advance by history_step (the time
+  /// since the last evaluation, over which the last drift moved the positions).
+  void evaluate_loads(double history_step) { evaluate(history_step); }
+  void correct(double h) requires KeepsPreviousLoads {
+    for_bodies(work, bodies, [&](index_range r, unsigned) { bodies.kick_correction(h, r); });
+    ledger.account_kick(bodies, gravity, h);
+  }
+};
+
+}  // namespace pebble::detail
