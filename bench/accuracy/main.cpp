@@ -257,7 +257,7 @@ template <class Sim>
 double flank_angle(const Sim& sim, const vec3& axis_point, double r) {
   std::vector<double> top(40, 0.0);
   for (std::uint32_t i = 0; i < sim.size(); ++i) {
-    const vec3& x = sim.position(i);
+    const vec3& x = sim.position({i});
     const double ring = std::hypot(x.x() - axis_point.x(), x.y() - axis_point.y()) / (2 * r);
     if (ring < static_cast<double>(top.size()))
       top[static_cast<std::size_t>(ring)] =

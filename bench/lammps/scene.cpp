@@ -122,7 +122,7 @@ void run(const std::vector<body_start>& bodies, Add&& add, long steps, unsigned 
     std::printf("%ld %.6e\n", done, o.kinetic_translational + o.kinetic_rotational);
   }
   double mean_height = 0;
-  for (std::uint32_t b = 0; b < sim.size(); ++b) mean_height += sim.position(b).z();
+  for (std::uint32_t b = 0; b < sim.size(); ++b) mean_height += sim.position({b}).z();
   mean_height /= static_cast<double>(sim.size());
   const double body_steps = static_cast<double>(sim.size()) * static_cast<double>(steps);
   std::printf(

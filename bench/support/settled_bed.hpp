@@ -100,8 +100,8 @@ inline bed settle_bed(std::size_t n) {
   sim.skin(0.1 * d);
   settle(sim, 0.2, 2.0);
   for (std::uint32_t i = 0; i < sim.size(); ++i) {
-    b.position.push_back(sim.position(i));
-    b.radius.push_back(sim.radius(i));
+    b.position.push_back(sim.position({i}));
+    b.radius.push_back(sim.radius({i}));
   }
   return b;
 }

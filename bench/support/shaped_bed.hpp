@@ -98,10 +98,10 @@ shaped_bed settle_shaped(const Shape& s, std::size_t n, double spacing) {
   for (std::uint32_t i = 0; i < sim.size(); ++i) {
     Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
     if constexpr (std::is_same_v<Shape, shape::axisymmetric_clump>)
-      q = Eigen::Quaterniond::FromTwoVectors(vec3::UnitX(), sim.orientation(i));
+      q = Eigen::Quaterniond::FromTwoVectors(vec3::UnitX(), sim.orientation({i}));
     else if constexpr (std::is_same_v<Shape, shape::clump>)
-      q = sim.orientation(i) * s.frame().conjugate();
-    bed.bodies.push_back({sim.position(i), q});
+      q = sim.orientation({i}) * s.frame().conjugate();
+    bed.bodies.push_back({sim.position({i}), q});
   }
   return bed;
 }

@@ -96,12 +96,12 @@ int main(int argc, char** argv) {
   // surface by two diameters.
   double top = 0;
   for (std::uint32_t i = 0; i < sim.size(); ++i)
-    top = std::max(top, sim.position(i).z() + sim.radius(i));
+    top = std::max(top, sim.position({i}).z() + sim.radius({i}));
   const pebble::core_packing packing = pebble::core_packing_fraction(sim, box, 2 * d);
   const pebble::observables o = pebble::observe(sim);
   const pebble::vec3 floor_force = sim.wall_force(pebble::wall_id<pebble::wall::plane>{0});
   double weight = 0;
-  for (std::uint32_t i = 0; i < sim.size(); ++i) weight += sim.mass(i) * 9.81;
+  for (std::uint32_t i = 0; i < sim.size(); ++i) weight += sim.mass({i}) * 9.81;
 
   examples::write_side_view(sim, box, top + d, opt.out / "side_view.svg");
   std::printf("pebble example 01: %zu glass beads poured into a %.0f mm box, %.2f s simulated\n",

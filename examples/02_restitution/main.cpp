@@ -33,8 +33,8 @@ double achieved(double e, Contact law) {
   const double contact_time = sim.hertz_contact_time(v);
   sim.time_step(contact_time / 4000);
   // A fully plastic impact leaves the bead resting on the plane: stop after ten contact times.
-  while (sim.position(0).z() < r + 2e-7 && sim.time() < 10 * contact_time) sim.step();
-  return sim.velocity(0).z() / v;
+  while (sim.position({0}).z() < r + 2e-7 && sim.time() < 10 * contact_time) sim.step();
+  return sim.velocity({0}).z() / v;
 }
 
 }  // namespace

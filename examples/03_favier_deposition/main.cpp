@@ -99,8 +99,8 @@ summary deposit(const deposition_case& c, double scale, double duration,
   // length below the 80th percentile of the particle centres (statistical error about 0.004).
   std::vector<double> heights;
   for (std::uint32_t i = 0; i < sim.size(); ++i) {
-    heights.push_back(sim.position(i).z());
-    const double cosine = std::abs(sim.orientation(i).z());
+    heights.push_back(sim.position({i}).z());
+    const double cosine = std::abs(sim.orientation({i}).z());
     s.orientation[std::min(9, static_cast<int>(cosine * 10))] += 1;
     s.order += (1.5 * cosine * cosine - 0.5) / static_cast<double>(sim.size());
   }

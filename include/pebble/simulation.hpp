@@ -10,6 +10,7 @@
 #include <pebble/core/inline.hpp>
 #include <pebble/core/materials.hpp>
 #include <pebble/core/pair_table.hpp>
+#include <pebble/core/particle_id.hpp>
 #include <pebble/core/time_step.hpp>
 #include <pebble/detail/config_check.hpp>
 #include <pebble/detail/contact_kernel.hpp>
@@ -35,12 +36,13 @@
 
 namespace pebble {
 
-/// One touching contact, as for_each_contact reports it: particles by the index `add` returned.
+/// One touching contact, as for_each_contact reports it: particles by the handle `add` returned.
 struct contact_view {
-  static constexpr std::uint32_t wall = detail::contact_record::wall;
-  std::uint32_t particle_i;
-  std::uint32_t particle_j;  ///< `wall` for a wall contact
-  double overlap;            ///< [m]
+  static constexpr particle_id wall{detail::contact_record::wall};
+  particle_id particle_i;
+  particle_id particle_j;  ///< `wall` for a wall contact
+  double overlap;          ///< [m]
+  bool on_wall() const noexcept { return particle_j == wall; }
 };
 
 template <class Config>
@@ -54,7 +56,7 @@ class simulation {
   using shape_type = typename Config::shape;
   using integrator = typename Config::integrator;
   using wall_kinds = typename Config::walls;
-  using history_type = detail::contact_history<contact_law, rolling_model>;
+  using history_type = contact_history<contact_law, rolling_model>;
   using rotation_scheme = typename Config::rotation;
   static constexpr bool has_energy_ledger = Config::energy_ledger;
   static constexpr bool keeps_previous_loads = integrator::keeps_previous_loads;
@@ -66,7 +68,7 @@ class simulation {
   static constexpr bool separate_drift = bodies_type::separate_drift;
   /// What `add` takes as the orientation of a body: the axis of an axisymmetric clump, the
   /// quaternion of a general one (spheres have none).
-  using orientation_type = typename detail::orientation_of<bodies_type>::type;
+  using orientation_type = typename state::orientation_of<bodies_type>::type;
 
   /// A time step above this fraction of the Rayleigh time draws a warning.
   static constexpr double rayleigh_warning_fraction = 0.3;
@@ -85,9 +87,9 @@ class simulation {
   /// Adds a sphere; returns its index. Throws invalid_parameter for a bad shape, a non-finite
   /// state, a rigid or unknown material, a material without pair parameters towards the ones
   /// already present, or a body whose centre lies behind a wall (overlap above its radius).
-  std::uint32_t add(const shape_type& shape, material_id mat, const vec3& position,
-                    const vec3& velocity = vec3::Zero(),
-                    const vec3& angular_velocity = vec3::Zero()) requires(!has_orientation) {
+  particle_id add(const shape_type& shape, material_id mat, const vec3& position,
+                  const vec3& velocity = vec3::Zero(),
+                  const vec3& angular_velocity = vec3::Zero()) requires(!has_orientation) {
     const std::string where = detail::concat("add: particle #", bodies_.size());
     const resolved_material& m =
         check_new_body(where, shape, mat, position, velocity, angular_velocity);
@@ -102,9 +104,9 @@ class simulation {
   /// space of a general one. Clumps of equal shape share one description. Throws
   /// invalid_parameter as for spheres, for a zero or non-finite orientation, and for an element
   /// centre behind a wall.
-  std::uint32_t add(const shape_type& shape, material_id mat, const vec3& position,
-                    const orientation_type& orientation, const vec3& velocity = vec3::Zero(),
-                    const vec3& angular_velocity = vec3::Zero()) requires has_orientation {
+  particle_id add(const shape_type& shape, material_id mat, const vec3& position,
+                  const orientation_type& orientation, const vec3& velocity = vec3::Zero(),
+                  const vec3& angular_velocity = vec3::Zero()) requires has_orientation {
     const std::string where =
         detail::concat("add: ", shape_type::name, " '", shape.type_name(), "' #", bodies_.size());
     const resolved_material& m =
@@ -266,32 +268,36 @@ class simulation {
   // ---- state -----------------------------------------------------------------------------
 
   std::size_t size() const noexcept { return bodies_.size(); }
+  /// The handles of all particles, in the order they were added.
+  particle_range particles() const noexcept {
+    return particle_range(static_cast<std::uint32_t>(bodies_.size()));
+  }
   double time() const noexcept { return time_; }
   std::uint64_t steps() const noexcept { return steps_; }
 
-  const vec3& position(std::uint32_t i) const { return bodies_.position[checked(i)]; }
-  const vec3& velocity(std::uint32_t i) const { return bodies_.velocity[checked(i)]; }
-  vec3 angular_velocity(std::uint32_t i) const { return bodies_.angular_velocity_of(checked(i)); }
+  const vec3& position(particle_id i) const { return bodies_.position[checked(i)]; }
+  const vec3& velocity(particle_id i) const { return bodies_.velocity[checked(i)]; }
+  vec3 angular_velocity(particle_id i) const { return bodies_.angular_velocity_of(checked(i)); }
   /// Contact force on body i from the last load evaluation (gravity not included) [N].
-  const vec3& force(std::uint32_t i) const { return bodies_.force[checked(i)]; }
+  const vec3& force(particle_id i) const { return bodies_.force[checked(i)]; }
   /// Contact torque on body i about its centre from the last load evaluation [N m].
-  const vec3& torque(std::uint32_t i) const { return bodies_.torque[checked(i)]; }
+  const vec3& torque(particle_id i) const { return bodies_.torque[checked(i)]; }
   /// Radius of sphere i.
-  double radius(std::uint32_t i) const requires(!has_orientation) {
+  double radius(particle_id i) const requires(!has_orientation) {
     return bodies_.radius[checked(i)];
   }
-  double mass(std::uint32_t i) const { return bodies_.mass(checked(i)); }
+  double mass(particle_id i) const { return bodies_.mass(checked(i)); }
   /// Moment of inertia of sphere i.
-  double moment_of_inertia(std::uint32_t i) const requires(!has_orientation) {
+  double moment_of_inertia(particle_id i) const requires(!has_orientation) {
     return bodies_.moment_of_inertia(checked(i));
   }
   /// Orientation of clump i (axis or quaternion, as `add` takes it).
-  const orientation_type& orientation(std::uint32_t i) const requires has_orientation {
+  const orientation_type& orientation(particle_id i) const requires has_orientation {
     return bodies_.orientation[checked(i)];
   }
   /// Angular momentum of body i about its centre of mass [kg m^2/s].
-  vec3 angular_momentum(std::uint32_t i) const { return bodies_.spin_momentum(checked(i)); }
-  material_id material_of(std::uint32_t i) const { return {bodies_.material[checked(i)]}; }
+  vec3 angular_momentum(particle_id i) const { return bodies_.spin_momentum(checked(i)); }
+  material_id material_of(particle_id i) const { return {bodies_.material[checked(i)]}; }
   const materials& material_registry() const noexcept { return materials_; }
   /// The contact law's and the rolling model's constants of every material pair.
   const pair_table_type& pairs() const noexcept { return pairs_; }
@@ -300,13 +306,13 @@ class simulation {
   /// sorted (sort_interval).
   const auto& bodies() const noexcept { return bodies_; }
   /// Where particle i is stored in bodies().
-  std::uint32_t slot_of(std::uint32_t i) const { return checked(i); }
+  std::uint32_t slot_of(particle_id i) const { return checked(i); }
   /// The particle stored at `slot` of bodies().
-  std::uint32_t particle_at(std::uint32_t slot) const {
+  particle_id particle_at(std::uint32_t slot) const {
     if (slot >= bodies_.size())
       throw invalid_parameter(detail::concat(
           "particle_at: slot ", slot, " is outside the allowed range [0, ", bodies_.size(), ")"));
-    return numbering_.particle_at(slot);
+    return {numbering_.particle_at(slot)};
   }
 
   // Changes between steps. None of them advances a contact history, and setting a value the
@@ -314,21 +320,21 @@ class simulation {
   // re-evaluates the loads (without advancing histories) before the next step; new velocities
   // take effect at the next load evaluation, inside the next step. Each restarts the ledger.
 
-  void set_position(std::uint32_t i, const vec3& x) {
+  void set_position(particle_id i, const vec3& x) {
     detail::require_finite_vector(detail::concat("set_position: particle #", i), x);
     const std::uint32_t slot = checked(i);
     if (bodies_.position[slot] == x) return;
     bodies_.set_position(slot, x);
     scene_changed();
   }
-  void set_velocity(std::uint32_t i, const vec3& v) {
+  void set_velocity(particle_id i, const vec3& v) {
     detail::require_finite_vector(detail::concat("set_velocity: particle #", i), v);
     const std::uint32_t slot = checked(i);
     if (bodies_.velocity[slot] == v) return;
     bodies_.velocity[slot] = v;
     state_changed();
   }
-  void set_angular_velocity(std::uint32_t i, const vec3& w) {
+  void set_angular_velocity(particle_id i, const vec3& w) {
     detail::require_finite_vector(detail::concat("set_angular_velocity: particle #", i), w);
     const std::uint32_t slot = checked(i);
     if (bodies_.angular_velocity_of(slot) == w) return;
@@ -385,8 +391,10 @@ class simulation {
   void for_each_contact(F&& f) const {
     visit_touching([&](const detail::contact_frame& frame, const pair_entry&, const history_type&,
                        std::uint32_t i, std::uint32_t j) {
-      f(contact_view{numbering_.particle_at(i),
-                     j == contact_view::wall ? j : numbering_.particle_at(j), frame.overlap});
+      f(contact_view{{numbering_.particle_at(i)},
+                     j == detail::contact_record::wall ? contact_view::wall
+                                                       : particle_id{numbering_.particle_at(j)},
+                     frame.overlap});
     });
   }
 
@@ -424,11 +432,11 @@ class simulation {
   }
 
   /// The storage slot of particle i, which must exist.
-  std::uint32_t checked(std::uint32_t i) const {
-    if (i >= bodies_.size())
+  std::uint32_t checked(particle_id i) const {
+    if (i.index >= bodies_.size())
       throw invalid_parameter(detail::concat(
-          "particle index ", i, " is outside the allowed range [0, ", bodies_.size(), ")"));
-    return numbering_.slot_of(i);
+          "particle index ", i.index, " is outside the allowed range [0, ", bodies_.size(), ")"));
+    return numbering_.slot_of(i.index);
   }
 
   void require_bodies(const char* what) const {
@@ -445,10 +453,10 @@ class simulation {
                             pairs_);
   }
 
-  std::uint32_t body_added(material_id mat) {
+  particle_id body_added(material_id mat) {
     checks_.particle_uses(mat);
     scene_changed();
-    return numbering_.add();
+    return {numbering_.add()};
   }
 
   /// Bodies or walls were added or moved: lists and loads must be rebuilt, the ledger restarts.

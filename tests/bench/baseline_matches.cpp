@@ -51,8 +51,8 @@ TEST_CASE("the hand-written Hertz-Mindlin baseline reproduces the composed simul
     base.step();
     touching_steps += base.touching() > 50;
     for (std::uint32_t i = 0; i < sim.size(); ++i)
-      if (sim.position(i) != base.positions()[i] || sim.velocity(i) != base.velocities()[i] ||
-          sim.angular_velocity(i) != base.angular_velocities()[i])
+      if (sim.position({i}) != base.positions()[i] || sim.velocity({i}) != base.velocities()[i] ||
+          sim.angular_velocity({i}) != base.angular_velocities()[i])
         first_difference = k;
   }
   REQUIRE(touching_steps > 3000);  // a pour with many contacts, not free fall

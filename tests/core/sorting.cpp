@@ -31,13 +31,13 @@ simulation<test::packed_config<Shape>> wide_box(const test::glass_and_wall& m,
 template <class Sim>
 std::size_t moved_slots(const Sim& sim) {
   std::size_t moved = 0;
-  for (std::uint32_t i = 0; i < sim.size(); ++i) moved += sim.slot_of(i) != i;
+  for (const particle_id p : sim.particles()) moved += sim.slot_of(p) != p.index;
   return moved;
 }
 
 template <class Sim>
-std::set<std::pair<std::uint32_t, std::uint32_t>> touching(const Sim& sim) {
-  std::set<std::pair<std::uint32_t, std::uint32_t>> out;
+std::set<std::pair<particle_id, particle_id>> touching(const Sim& sim) {
+  std::set<std::pair<particle_id, particle_id>> out;
   sim.for_each_contact([&](const contact_view& c) {  // a pair's sides follow the storage order
     out.emplace(std::min(c.particle_i, c.particle_j), std::max(c.particle_i, c.particle_j));
   });
@@ -81,11 +81,10 @@ TEST_CASE_TEMPLATE("sorting the bodies changes no particle's motion", Shape, sha
     // Bounds as for threads (tests/core/threads.cpp): round-off only. A contact history lost
     // or not mirrored in a sort changes the tangential forces at once, by far more.
     double worst_position = 0, worst_velocity = 0, worst_spin = 0;
-    for (std::uint32_t i = 0; i < kept.size(); ++i) {
-      worst_position = std::max(worst_position, (run->position(i) - kept.position(i)).norm());
-      worst_velocity = std::max(worst_velocity, (run->velocity(i) - kept.velocity(i)).norm());
-      worst_spin =
-          std::max(worst_spin, (run->angular_velocity(i) - kept.angular_velocity(i)).norm());
+    for (const particle_id p : kept.particles()) {
+      worst_position = std::max(worst_position, (run->position(p) - kept.position(p)).norm());
+      worst_velocity = std::max(worst_velocity, (run->velocity(p) - kept.velocity(p)).norm());
+      worst_spin = std::max(worst_spin, (run->angular_velocity(p) - kept.angular_velocity(p)).norm());
     }
     MESSAGE(Shape::name, ", ", run->threads(), " thread(s): ", touching(kept).size(),
             " touching pairs; largest differences ", worst_position, " m, ", worst_velocity,
@@ -131,7 +130,7 @@ TEST_CASE("after a sort the bodies are stored in slabs across the longest axis")
     const int here = static_cast<int>((stored.position[s].x() - lowest) / cell);
     ordered = ordered && here >= slab;
     slab = here;
-    ordered = ordered && sim.particle_at(s) < sim.size() && sim.slot_of(sim.particle_at(s)) == s;
+    ordered = ordered && sim.particle_at(s).index < sim.size() && sim.slot_of(sim.particle_at(s)) == s;
   }
   CHECK(ordered);
   CHECK(slab >= 5);  // 12 lattice columns of 7.6 mm in cells of 9.6 mm
@@ -141,21 +140,21 @@ TEST_CASE("particles keep their index through sorts: accessors, new particles, e
   const test::glass_and_wall m;
   auto sim = wide_box<shape::sphere>(m, 1);
   sim.update_loads();
-  const std::uint32_t moved = [&] {
-    for (std::uint32_t i = 0; i < sim.size(); ++i)
-      if (sim.slot_of(i) != i) return i;
-    return 0u;
+  const particle_id moved = [&] {
+    for (const particle_id p : sim.particles())
+      if (sim.slot_of(p) != p.index) return p;
+    return particle_id{};
   }();
-  REQUIRE(sim.slot_of(moved) != moved);
+  REQUIRE(sim.slot_of(moved) != moved.index);
   CHECK(sim.bodies().position[sim.slot_of(moved)] == sim.position(moved));
   SUBCASE("a particle added after a sort takes the next index") {
     const auto n = static_cast<std::uint32_t>(sim.size());
     const vec3 x(0.05, 0.01, 0.08);
-    CHECK(sim.add(shape::sphere{0.003}, m.glass, x) == n);
-    CHECK(sim.position(n) == x);
+    CHECK(sim.add(shape::sphere{0.003}, m.glass, x) == particle_id{n});
+    CHECK(sim.position({n}) == x);
     sim.step();  // sorts again with the newcomer
-    CHECK(sim.radius(n) == 0.003);
-    CHECK(sim.position(n).z() < x.z());
+    CHECK(sim.radius({n}) == 0.003);
+    CHECK(sim.position({n}).z() < x.z());
   }
   SUBCASE("a non-finite particle is named by its index") {
     // Apart, added against the sort's order: particle i is stored at slot 9 - i.
@@ -164,8 +163,8 @@ TEST_CASE("particles keep their index through sorts: accessors, new particles, e
     line.sort_interval(1);
     line.time_step(1e-5);
     line.step();
-    REQUIRE(line.slot_of(3) == 6);
-    line.set_velocity(3, {0, 0, 1e308});
+    REQUIRE(line.slot_of({3}) == 6);
+    line.set_velocity({3}, {0, 0, 1e308});
     line.on_warning([](const std::string&) {});
     line.time_step(1e3);
     CHECK(test::contains(test::message_of<simulation_error>([&] { line.step(); }),
@@ -182,13 +181,13 @@ TEST_CASE("particles keep their index through sorts: accessors, new particles, e
       return message.substr(0, message.find(" by "));
     };
     const std::string message = failing(kept);
-    CHECK(test::contains(message, "particle #" + std::to_string(moved)));
+    CHECK(test::contains(message, "particle #" + std::to_string(moved.index)));
     CHECK(names(failing(sim)) == names(message));
   }
   SUBCASE("slots outside the store are refused") {
     CHECK(test::contains(test::message_of([&] { (void)sim.particle_at(180); }),
                          "particle_at: slot 180 is outside the allowed range [0, 180)"));
-    CHECK(test::contains(test::message_of([&] { (void)sim.slot_of(180); }),
+    CHECK(test::contains(test::message_of([&] { (void)sim.slot_of({180}); }),
                          "particle index 180 is outside the allowed range [0, 180)"));
   }
 }

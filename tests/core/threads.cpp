@@ -19,7 +19,7 @@ using namespace pebble;
 template <class Sim>
 double largest_force(const Sim& sim) {
   double f = 0;
-  for (std::uint32_t b = 0; b < sim.size(); ++b) f = std::max(f, sim.force(b).norm());
+  for (std::uint32_t b = 0; b < sim.size(); ++b) f = std::max(f, sim.force({b}).norm());
   return f;
 }
 
@@ -40,8 +40,8 @@ void check_threads_agree(Make&& make, int steps) {
     const double scale = largest_force(serial);
     double worst_load = 0;
     for (std::uint32_t b = 0; b < serial.size(); ++b)
-      worst_load = std::max({worst_load, (threaded.force(b) - serial.force(b)).norm() / scale,
-                             (threaded.torque(b) - serial.torque(b)).norm() / scale / 0.004});
+      worst_load = std::max({worst_load, (threaded.force({b}) - serial.force({b})).norm() / scale,
+                             (threaded.torque({b}) - serial.torque({b})).norm() / scale / 0.004});
     CHECK(worst_load <= 1e-12);
     Sim reference = serial;
     for (int k = 0; k < steps; ++k) {
@@ -51,9 +51,9 @@ void check_threads_agree(Make&& make, int steps) {
     double worst_position = 0, worst_velocity = 0;
     for (std::uint32_t b = 0; b < serial.size(); ++b) {
       worst_position =
-          std::max(worst_position, (threaded.position(b) - reference.position(b)).norm());
+          std::max(worst_position, (threaded.position({b}) - reference.position({b})).norm());
       worst_velocity =
-          std::max(worst_velocity, (threaded.velocity(b) - reference.velocity(b)).norm());
+          std::max(worst_velocity, (threaded.velocity({b}) - reference.velocity({b})).norm());
     }
     INFO("threads = ", threads);
     CHECK(worst_position <= 1e-9 * 0.004);
@@ -100,9 +100,9 @@ TEST_CASE("a runaway overlap names the same contact on any thread count") {
   auto failing = [&](unsigned threads) {
     auto sim = test::packed_box<test::packed_config<shape::sphere>>(m);
     sim.threads(threads);
-    const auto last = static_cast<std::uint32_t>(sim.size() - 1);
+    const particle_id last{static_cast<std::uint32_t>(sim.size() - 1)};
     sim.set_velocity(last, {0, 0, -200});
-    sim.set_velocity(0, {0, 0, -160});
+    sim.set_velocity({0}, {0, 0, -160});
     return test::message_of<simulation_error>([&] { sim.run(200 * sim.time_step()); });
   };
   const std::string one = failing(1);

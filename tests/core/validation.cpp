@@ -198,9 +198,9 @@ TEST_CASE("time step, skin, gravity, run duration and observer interval are chec
   sim.time_step(1e-6);
   CHECK(contains(message_of([&] { sim.run(-1); }), "run: duration = -1"));
   CHECK(contains(message_of([&] { every(0, [](const auto&) {}); }), "every: interval = 0"));
-  CHECK(contains(message_of([&] { sim.set_velocity(0, vec3(not_a_number, 0, 0)); }),
+  CHECK(contains(message_of([&] { sim.set_velocity({0}, vec3(not_a_number, 0, 0)); }),
                  "set_velocity: particle #0"));
-  CHECK(contains(message_of([&] { sim.set_velocity(3, vec3::Zero()); }),
+  CHECK(contains(message_of([&] { sim.set_velocity({3}, vec3::Zero()); }),
                  "particle index 3 is outside the allowed range [0, 1)"));
 }
 

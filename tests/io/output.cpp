@@ -73,12 +73,12 @@ TEST_CASE("vtk_writer writes one .vtp per frame and a .pvd collection ParaView c
   REQUIRE(r.size() == 5);
   for (std::uint32_t i = 0; i < 5; ++i) {
     for (int k = 0; k < 3; ++k) {
-      CHECK(x[3 * i + k] == doctest::Approx(sim.position(i)[k]).epsilon(1e-9));
-      CHECK(v[3 * i + k] == doctest::Approx(sim.velocity(i)[k]).epsilon(1e-9));
-      CHECK(w[3 * i + k] == doctest::Approx(sim.angular_velocity(i)[k]).epsilon(1e-9));
-      CHECK(f[3 * i + k] == doctest::Approx(sim.force(i)[k]).epsilon(1e-9));
+      CHECK(x[3 * i + k] == doctest::Approx(sim.position({i})[k]).epsilon(1e-9));
+      CHECK(v[3 * i + k] == doctest::Approx(sim.velocity({i})[k]).epsilon(1e-9));
+      CHECK(w[3 * i + k] == doctest::Approx(sim.angular_velocity({i})[k]).epsilon(1e-9));
+      CHECK(f[3 * i + k] == doctest::Approx(sim.force({i})[k]).epsilon(1e-9));
     }
-    CHECK(r[i] == doctest::Approx(sim.radius(i)));
+    CHECK(r[i] == doctest::Approx(sim.radius({i})));
   }
 
   // CSV: a header and one row per 5 ms, every row as wide as the header.
@@ -109,7 +109,7 @@ TEST_CASE("observables: momenta and energies of a known state") {
   sim.time_step(1e-6);
   sim.update_loads();
   const observables o = observe(sim);
-  const double mass = sim.mass(0), inertia = sim.moment_of_inertia(0);
+  const double mass = sim.mass({0}), inertia = sim.moment_of_inertia({0});
   CHECK(mass == doctest::Approx(2500 * 4.0 / 3.0 * M_PI * 1.25e-7));
   CHECK(inertia == doctest::Approx(0.4 * mass * 2.5e-5));
   CHECK(o.kinetic_translational == doctest::Approx(0.5 * mass * 4 + 0.5 * mass * 1));

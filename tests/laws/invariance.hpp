@@ -37,7 +37,7 @@ template <class Cfg>
 struct two_body_run {
   glass_and_wall m;
   simulation<Cfg> sim;
-  std::uint32_t a = 0, b = 1;
+  particle_id a{0}, b{1};
 
   /// Builds the pair (A radius 5 mm, B radius 4 mm) moved by `motion`, A added first unless
   /// `b_first`; with a plane under A when `with_wall`; then runs `steps` steps.
@@ -111,7 +111,7 @@ void check_invariance() {
     m.rotation = Eigen::AngleAxisd(0.7, vec3(1, 2, -0.5).normalized()).toRotationMatrix();
     const two_body_run<Cfg> turned(s, m, false, true, 20);
     const auto& w = turned.sim;
-    for (std::uint32_t p : {reference.a, reference.b}) {
+    for (const particle_id p : {reference.a, reference.b}) {
       CHECK(close(m.vector(r.force(p)), w.force(p), tol));
       CHECK(close(m.vector(r.torque(p)), w.torque(p), tol));
       CHECK(close(m.vector(r.angular_velocity(p)), w.angular_velocity(p), tol));
@@ -123,7 +123,7 @@ void check_invariance() {
     const two_body_run<Cfg> moved(s, m, false, true, 20);
     const auto& w = moved.sim;
     // Coordinates near 1 m carry absolute round-off ~1e-16 m into overlaps of ~1e-5 m.
-    for (std::uint32_t p : {reference.a, reference.b}) {
+    for (const particle_id p : {reference.a, reference.b}) {
       CHECK(close(r.force(p), w.force(p), 1e-7));
       CHECK(close(r.torque(p), w.torque(p), 1e-7));
     }
@@ -141,9 +141,9 @@ void check_no_force_without_overlap() {
             vec3(10, 0, 0));
     sim.time_step(1e-7);
     sim.update_loads();
-    CHECK(sim.force(0).norm() == 0.0);
-    CHECK(sim.torque(0).norm() == 0.0);
-    CHECK(sim.torque(1).norm() == 0.0);
+    CHECK(sim.force({0}).norm() == 0.0);
+    CHECK(sim.torque({0}).norm() == 0.0);
+    CHECK(sim.torque({1}).norm() == 0.0);
   }
 }
 
@@ -157,8 +157,8 @@ void check_no_attraction() {
   sim.add(shape::sphere{0.005}, m.glass, vec3(0.01 - 1e-9, 0, 0), vec3(2, 0, 0));
   sim.time_step(1e-7);
   sim.update_loads();
-  CHECK(sim.force(0).x() == 0.0);  // would be > 0 (towards B) if the damping attracted
-  CHECK(sim.force(1).x() == 0.0);
+  CHECK(sim.force({0}).x() == 0.0);  // would be > 0 (towards B) if the damping attracted
+  CHECK(sim.force({1}).x() == 0.0);
 }
 
 }  // namespace pebble::test

@@ -272,7 +272,7 @@ std::vector<vec3> pour(double skin, std::uint64_t& builds) {
   REQUIRE(contact_steps > 300);  // the spheres do rest and slide on each other
   builds = sim.list_builds();
   std::vector<vec3> x;
-  for (std::uint32_t i = 0; i < sim.size(); ++i) x.push_back(sim.position(i));
+  for (std::uint32_t i = 0; i < sim.size(); ++i) x.push_back(sim.position({i}));
   return x;
 }
 }  // namespace

@@ -39,8 +39,8 @@ TEST_CASE("a rolling model with its own stiffness and history, added without cor
   for (int k = 1; k <= steps; ++k) {
     sim.step();
     largest_error = std::max(
-        largest_error, std::abs(sim.angular_velocity(0).x() - w0 * std::cos(omega * sim.time())));
+        largest_error, std::abs(sim.angular_velocity({0}).x() - w0 * std::cos(omega * sim.time())));
   }
   CHECK(largest_error < 2e-3 * w0);
-  CHECK(sim.angular_velocity(0).x() == doctest::Approx(w0).epsilon(2e-3));  // a whole period
+  CHECK(sim.angular_velocity({0}).x() == doctest::Approx(w0).epsilon(2e-3));  // a whole period
 }

@@ -23,9 +23,9 @@ template <class Sim>
 state_record record(const Sim& sim) {
   state_record r;
   for (std::uint32_t i = 0; i < sim.size(); ++i) {
-    r.x.push_back(sim.position(i));
-    r.v.push_back(sim.velocity(i));
-    r.w.push_back(sim.angular_velocity(i));
+    r.x.push_back(sim.position({i}));
+    r.v.push_back(sim.velocity({i}));
+    r.w.push_back(sim.angular_velocity({i}));
   }
   return r;
 }
@@ -122,10 +122,10 @@ TEST_CASE("clump loads are summed onto the body about its centre of mass") {
   sim.gravity({0, 0, -9.81});
   sim.time_step(0.2 * sim.rayleigh_time_step());
   while (sim.time() < 0.3) sim.step();
-  const double weight = sim.mass(0) * 9.81;
-  CHECK(sim.force(0).z() == doctest::Approx(weight).epsilon(1e-4));
-  CHECK(sim.torque(0).norm() < 1e-6 * weight * 0.01);
-  CHECK(sim.angular_velocity(0).norm() < 1e-4);
+  const double weight = sim.mass({0}) * 9.81;
+  CHECK(sim.force({0}).z() == doctest::Approx(weight).epsilon(1e-4));
+  CHECK(sim.torque({0}).norm() < 1e-6 * weight * 0.01);
+  CHECK(sim.angular_velocity({0}).norm() < 1e-4);
   // Every element rests on the floor.
   CHECK(observe(sim).wall_contacts == 3);
 }
@@ -137,14 +137,14 @@ TEST_CASE("elements of one body never touch each other") {
   sim.add(rod, m.glass, vec3::Zero(), vec3::UnitX(), vec3(1, 0, 0), vec3(0, 0, 30));
   sim.time_step(1e-6);
   sim.update_loads();
-  CHECK(sim.force(0).norm() == 0.0);
-  CHECK(sim.torque(0).norm() == 0.0);
+  CHECK(sim.force({0}).norm() == 0.0);
+  CHECK(sim.torque({0}).norm() == 0.0);
   CHECK(observe(sim).particle_contacts == 0);
   // Two rods crossing do touch.
   sim.add(rod, m.glass, vec3(0.004, 0.0135, 0), vec3::UnitY());
   sim.step();
   CHECK(observe(sim).particle_contacts > 0);
-  CHECK(sim.force(0).y() < 0);  // pushed apart
+  CHECK(sim.force({0}).y() < 0);  // pushed apart
 }
 
 TEST_CASE("clump orientations and positions are checked") {

@@ -28,15 +28,15 @@ struct symplectic : defaults {
 };
 
 // rolling::none adds no bytes to a contact's history.
-using hm_none = detail::contact_history<contact::hertz_mindlin, rolling::none>;
+using hm_none = contact_history<contact::hertz_mindlin, rolling::none>;
 static_assert(sizeof(hm_none) == sizeof(contact::tangential_spring));
-static_assert(sizeof(detail::contact_history<contact::hookean, rolling::none>) ==
+static_assert(sizeof(contact_history<contact::hookean, rolling::none>) ==
               sizeof(contact::hookean::history_type));
 static_assert(sizeof(contact::hookean::history_type) ==
               4 * sizeof(double));  // spring and cached k_n
 static_assert(std::is_empty_v<rolling::none::history_type>);
 // The present models keep no rolling state either; a model that does would add exactly its own.
-static_assert(sizeof(detail::contact_history<contact::hertz_mindlin, rolling::constant_torque>) ==
+static_assert(sizeof(contact_history<contact::hertz_mindlin, rolling::constant_torque>) ==
               sizeof(hm_none));
 
 // A bundle without walls has no wall storage: an empty tuple, folded into no bytes.

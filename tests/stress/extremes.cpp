@@ -179,7 +179,7 @@ TEST_CASE("a mixture of sizes 10 : 1 keeps every contact and its energy") {
   std::size_t touching = 0, with_big = 0;
   for (std::uint32_t i = 0; i < sim.size(); ++i)
     for (std::uint32_t j = i + 1; j < sim.size(); ++j)
-      if ((sim.position(j) - sim.position(i)).norm() < sim.radius(i) + sim.radius(j)) {
+      if ((sim.position({j}) - sim.position({i})).norm() < sim.radius({i}) + sim.radius({j})) {
         ++touching;
         with_big += i < 8;
       }

@@ -65,7 +65,7 @@ simulation<Config> rods_side_by_side(double restitution, double friction, bool s
 template <class Simulation>
 double mechanical_energy(const Simulation& sim) {
   double potential = 0;
-  for (std::uint32_t b = 0; b < sim.size(); ++b) potential += sim.mass(b) * g * sim.position(b).z();
+  for (std::uint32_t b = 0; b < sim.size(); ++b) potential += sim.mass({b}) * g * sim.position({b}).z();
   return test::total_energy(sim) + potential;
 }
 
@@ -94,17 +94,17 @@ TEST_CASE_TEMPLATE("clumps with all 20 elements in contact at once", Shape,
     // Statics in closed form: the top rod's weight W splits into two contact forces at 30
     // degrees from the vertical, so each side wall carries W / (2 sqrt 3); the floor carries 3 W.
     auto sim = rods_side_by_side<Shape>(0.5, 0, false);
-    add_along_x(sim, rod<Shape>(20), sim.material_of(0),
+    add_along_x(sim, rod<Shape>(20), sim.material_of({0}),
                 {0, radius, radius + std::sqrt(3.0) * radius + 1e-4});
     for (int k = 0; k < 40000; ++k) sim.step();
-    const double weight = sim.mass(0) * g;
+    const double weight = sim.mass({0}) * g;
     double tilt = 0, spin = 0;
     const auto& stored = sim.bodies();  // the top rod is particle 2
-    const std::uint32_t first = stored.first_element(sim.slot_of(2));
+    const std::uint32_t first = stored.first_element(sim.slot_of({2}));
     const auto& x = stored.element_positions();
-    for (std::uint32_t e = first; e < stored.first_element(sim.slot_of(2) + 1); ++e)
+    for (std::uint32_t e = first; e < stored.first_element(sim.slot_of({2}) + 1); ++e)
       tilt = std::max(tilt, std::abs(x[e].z() - x[first].z()));
-    for (std::uint32_t b = 0; b < 3; ++b) spin = std::max(spin, sim.angular_velocity(b).norm());
+    for (std::uint32_t b = 0; b < 3; ++b) spin = std::max(spin, sim.angular_velocity({b}).norm());
     const observables o = observe(sim);
     MESSAGE(Shape::name, ": ", o.particle_contacts, " element pairs and ", o.wall_contacts,
             " element-wall contacts; top rod level to ", tilt, " m, spin ", spin, " rad/s");
@@ -152,9 +152,9 @@ void watch_bed_at_rest(double rolling_friction, double watch) {
   sim.run(1.0);
 
   // The scale: the potential energy of the bed's spheres each lifted by its radius.
-  const double scale = static_cast<double>(sim.size()) * sim.mass(0) * g * radius;
+  const double scale = static_cast<double>(sim.size()) * sim.mass({0}) * g * radius;
   std::vector<vec3> start(sim.size());
-  for (std::uint32_t b = 0; b < sim.size(); ++b) start[b] = sim.position(b);
+  for (std::uint32_t b = 0; b < sim.size(); ++b) start[b] = sim.position({b});
   const double energy_before = mechanical_energy(sim);
   double rolling_before = sim.ledger().rolling_work, rolling_rise = 0, energy_rise = 0;
   for (double t = 0; t < watch; t += 0.01) {
@@ -165,7 +165,7 @@ void watch_bed_at_rest(double rolling_friction, double watch) {
   }
   double moved = 0;
   for (std::uint32_t b = 0; b < sim.size(); ++b)
-    moved = std::max(moved, (sim.position(b) - start[b]).norm());
+    moved = std::max(moved, (sim.position({b}) - start[b]).norm());
   const observables after = observe(sim);
   MESSAGE(Rolling::name, ": over ", watch, " s at rest: largest displacement ", moved / radius,
           " R, energy rise ", energy_rise / scale, ", rolling-work rise ", rolling_rise / scale,

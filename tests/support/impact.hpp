@@ -23,7 +23,7 @@ measured_impact run_impact(typename Cfg::contact law, const materials& mats, mat
                            double radius = 0.005) {
   simulation<Cfg> sim(mats, law);
   const double r = radius, gap = 2e-4 * radius;
-  std::uint32_t a, b = 0;
+  particle_id a, b;
   if (wall) {
     a = sim.add(shape::sphere{r}, body, {0, 0, r + gap}, {0, 0, -v});
     sim.add_wall(wall::plane{{0, 0, 0}, {0, 0, 1}}, *wall);
@@ -71,8 +71,8 @@ oblique_outcome run_oblique(typename Cfg::contact law, const materials& mats, ma
   sim.add_wall(wall::plane{{0, 0, 0}, {0, 0, 1}}, wall);
   sim.time_step(dt);
   sim.on_warning([](const std::string&) {});
-  while (sim.position(0).z() < r + 4e-5 * r) sim.step();
-  return {sim.velocity(0), sim.angular_velocity(0)};
+  while (sim.position({0}).z() < r + 4e-5 * r) sim.step();
+  return {sim.velocity({0}), sim.angular_velocity({0})};
 }
 
 }  // namespace pebble::test

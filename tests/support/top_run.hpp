@@ -36,7 +36,7 @@ top_run run_top(double w1, double w3, double periods, int steps_per_period) {
   const long steps = std::lround(periods * steps_per_period);
   sim.time_step(period / steps_per_period);
   sim.on_warning([](const std::string&) {});
-  const vec3 l0 = sim.angular_momentum(0);
+  const vec3 l0 = sim.angular_momentum({0});
   top_run r;
   const auto start = std::chrono::steady_clock::now();
   for (long k = 0; k < steps; ++k) {
@@ -44,11 +44,11 @@ top_run run_top(double w1, double w3, double periods, int steps_per_period) {
     const double e = observe(sim).kinetic_rotational;
     r.energy_drift = std::max(r.energy_drift, std::abs(e - exact.energy()) / exact.energy());
     r.momentum_drift =
-        std::max(r.momentum_drift, (sim.angular_momentum(0) - l0).norm() / l0.norm());
-    r.norm_error = std::max(r.norm_error, std::abs(sim.orientation(0).norm() - 1));
+        std::max(r.momentum_drift, (sim.angular_momentum({0}) - l0).norm() / l0.norm());
+    r.norm_error = std::max(r.norm_error, std::abs(sim.orientation({0}).norm() - 1));
   }
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  r.orientation_error = sim.orientation(0).angularDistance(exact.orientation(sim.time()));
+  r.orientation_error = sim.orientation({0}).angularDistance(exact.orientation(sim.time()));
   return r;
 }
 

@@ -58,8 +58,8 @@ std::pair<double, double> errors(double steps_per_period) {
   const auto steps = static_cast<int>(std::lround(3 * steps_per_period));
   sim.time_step(end / steps);
   for (int n = 0; n < steps; ++n) sim.step();
-  return {std::abs((r - sim.position(0).z()) - x.overlap(end)) / x.amplitude,
-          std::abs(sim.angular_velocity(0).x() - x.spin(end)) / w0};
+  return {std::abs((r - sim.position({0}).z()) - x.overlap(end)) / x.amplitude,
+          std::abs(sim.angular_velocity({0}).x() - x.spin(end)) / w0};
 }
 
 }  // namespace

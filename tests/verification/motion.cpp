@@ -33,9 +33,9 @@ TEST_CASE_TEMPLATE("free fall follows the integrator's closed form to round-off"
                               : vec3(x0 + v0 * t + 0.5 * g * t * (t + h));
     if (n % 500 == 0) {
       CAPTURE(n);
-      CHECK((sim.position(0) - expected).norm() <= 1e-13 * n * expected.norm());
-      CHECK((sim.velocity(0) - (v0 + g * t)).norm() <= 1e-13 * n * v0.norm());
-      CHECK(sim.angular_velocity(0) == vec3(1, 2, 3));
+      CHECK((sim.position({0}) - expected).norm() <= 1e-13 * n * expected.norm());
+      CHECK((sim.velocity({0}) - (v0 + g * t)).norm() <= 1e-13 * n * v0.norm());
+      CHECK(sim.angular_velocity({0}) == vec3(1, 2, 3));
     }
   }
 }
@@ -63,7 +63,7 @@ TEST_CASE("bouncing ball: apex heights (h - r) e^(2k) + r") {
   bool rising = false;
   for (int k = 1; k <= 4;) {
     sim.step();
-    const double z = sim.position(0).z(), vz = sim.velocity(0).z();
+    const double z = sim.position({0}).z(), vz = sim.velocity({0}).z();
     if (vz > 0 && z > r) {
       rising = true;
       apex = std::max(apex, z);

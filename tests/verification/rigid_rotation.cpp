@@ -80,13 +80,13 @@ double precession_error(double turns, int steps_per_turn) {
   const vec3 a0 = vec3(0.2, 0.1, 1).normalized();
   sim.add(rod, m, vec3::Zero(), a0, vec3::Zero(), vec3(3, -1, 7));
   sim.on_warning([](const std::string&) {});
-  const vec3 l = sim.angular_momentum(0);
+  const vec3 l = sim.angular_momentum({0});
   const double transverse = 1000 * rod.transverse_inertia(), rate = l.norm() / transverse;
   const double period = 2 * M_PI / rate;
   sim.time_step(period / steps_per_turn);
   for (long k = 0; k < std::lround(turns * steps_per_turn); ++k) sim.step();
   const vec3 exact = Eigen::AngleAxisd(rate * sim.time(), l.normalized()) * a0;
-  return std::atan2(sim.orientation(0).cross(exact).norm(), sim.orientation(0).dot(exact));
+  return std::atan2(sim.orientation({0}).cross(exact).norm(), sim.orientation({0}).dot(exact));
 }
 
 }  // namespace
@@ -121,7 +121,7 @@ double symmetric_clump_error(double transverse, double axial, double turns, int 
   sim.on_warning([](const std::string&) {});
   // The principal moments ascend: the symmetry axis is the body's first axis for a prolate top.
   const vec3 e = axial < transverse ? vec3::UnitX() : vec3::UnitZ();
-  const vec3 l = sim.angular_momentum(0);
+  const vec3 l = sim.angular_momentum({0});
   const double precession = l.norm() / transverse;
   const double spin = (1 / axial - 1 / transverse) * l.dot(q0 * e);
   sim.time_step(2 * M_PI / precession / steps_per_turn);
@@ -129,7 +129,7 @@ double symmetric_clump_error(double transverse, double axial, double turns, int 
   const double t = sim.time();
   const quaternion exact = quaternion(Eigen::AngleAxisd(precession * t, l.normalized())) * q0 *
                            quaternion(Eigen::AngleAxisd(spin * t, e));
-  return sim.orientation(0).angularDistance(exact);
+  return sim.orientation({0}).angularDistance(exact);
 }
 
 }  // namespace
@@ -168,7 +168,7 @@ double bounce_energy_error(double f) {
   const auto energy = [&] {
     const observables o = observe(sim);
     return o.kinetic_translational + o.kinetic_rotational +
-           sim.mass(0) * 9.81 * sim.position(0).z() + sim.contact_elastic_energy().first;
+           sim.mass({0}) * 9.81 * sim.position({0}).z() + sim.contact_elastic_energy().first;
   };
   sim.update_loads();
   const double e0 = energy();

@@ -58,17 +58,17 @@ void check_stopping(double mu_r) {
   const double v0 = 0.3;
   const rolling_scene s(mu_r);
   auto sim = rolling_sphere<Rolling>(s, vec3::UnitZ(), v0);
-  const double x0 = sim.position(0).x();
+  const double x0 = sim.position({0}).x();
   double stop_time = -1;
   while (sim.time() < 3 * 7 * v0 / (5 * mu_r * g)) {
     sim.step();
-    if (sim.velocity(0).x() <= 1e-4 * v0) {
+    if (sim.velocity({0}).x() <= 1e-4 * v0) {
       stop_time = sim.time();
       break;
     }
   }
   REQUIRE(stop_time > 0);
-  CHECK(sim.position(0).x() - x0 == doctest::Approx(7 * v0 * v0 / (10 * mu_r * g)).epsilon(0.01));
+  CHECK(sim.position({0}).x() - x0 == doctest::Approx(7 * v0 * v0 / (10 * mu_r * g)).epsilon(0.01));
   CHECK(stop_time == doctest::Approx(7 * v0 / (5 * mu_r * g)).epsilon(0.01));
 }
 
@@ -89,7 +89,7 @@ TEST_CASE("viscous rolling: the speed decays as exp(-5/7 mu_r g t)") {
   for (double t : {0.25, 0.5, 1.0}) {
     while (sim.time() < t) sim.step();
     CAPTURE(t);
-    CHECK(sim.velocity(0).x() ==
+    CHECK(sim.velocity({0}).x() ==
           doctest::Approx(v0 * std::exp(-5.0 / 7.0 * mu_r * g * sim.time())).epsilon(0.01));
   }
 }
@@ -106,10 +106,10 @@ TEST_CASE(
     auto sim = rolling_sphere<rolling::constant_torque>(s, n, 0.0);
     sim.time_step(f * sim.rayleigh_time_step());
     while (sim.time() < 0.1) sim.step();
-    const vec3 x0 = sim.position(0);
+    const vec3 x0 = sim.position({0});
     const double t0 = sim.time();
     while (sim.time() < 0.3) sim.step();
-    return std::tuple{(sim.position(0) - x0).norm() / (sim.time() - t0), sim, t0};
+    return std::tuple{(sim.position({0}) - x0).norm() / (sim.time() - t0), sim, t0};
   };
   for (double ratio : {0.5, 0.9}) {
     CAPTURE(ratio);
@@ -144,7 +144,7 @@ TEST_CASE("constant torque near rest: the bounded form settles, the plain form c
     double largest_spin = 0;
     for (int k = 0; k < 200; ++k) {
       sim.step();
-      largest_spin = std::max(largest_spin, sim.angular_velocity(0).norm());
+      largest_spin = std::max(largest_spin, sim.angular_velocity({0}).norm());
     }
     // One step of the full torque changes the spin by about mu_r r m g dt / I (the rolling
     // inertia about the contact point is 7/5 I, which only lowers it).

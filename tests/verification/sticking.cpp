@@ -57,9 +57,9 @@ outcome run(double steps_per_period) {
   sim.time_step(3 * period / steps);
   const auto energy = [&] {
     const auto [normal, tangential] = sim.contact_elastic_energy();
-    return 0.5 * mass * sim.velocity(0).squaredNorm() +
-           0.5 * inertia * sim.angular_velocity(0).squaredNorm() + tangential + normal +
-           mass * g * sim.position(0).z();
+    return 0.5 * mass * sim.velocity({0}).squaredNorm() +
+           0.5 * inertia * sim.angular_velocity({0}).squaredNorm() + tangential + normal +
+           mass * g * sim.position({0}).z();
   };
   const double start =
       0.5 * mass * v0 * v0 + mass * g * (r - rest) +
@@ -72,7 +72,7 @@ outcome run(double steps_per_period) {
     sim.step();
     const double t = sim.time();
     const double exact = v0 - k_t * v0 / (mass * omega * omega) * (1 - std::cos(omega * t));
-    out.velocity_error = std::max(out.velocity_error, std::abs(sim.velocity(0).x() - exact) / v0);
+    out.velocity_error = std::max(out.velocity_error, std::abs(sim.velocity({0}).x() - exact) / v0);
     out.energy_error = std::max(out.energy_error, std::abs(energy() - start) / kinetic);
   }
   return out;

@@ -46,7 +46,7 @@ TEST_CASE("a sphere squeezed between a static and a moving plane carries the Her
   CHECK(sim.wall(ceiling).point.z() == doctest::Approx(2 * r + gap - speed * sim.time()));
   CHECK(sim.wall_force(ceiling).z() == doctest::Approx(hertz).epsilon(0.01));
   CHECK(sim.wall_force(floor).z() == doctest::Approx(-hertz).epsilon(0.01));
-  CHECK(std::abs(sim.position(0).z() - 0.5 * (2 * r + gap - speed * sim.time())) < 1e-3 * approach);
+  CHECK(std::abs(sim.position({0}).z() - 0.5 * (2 * r + gap - speed * sim.time())) < 1e-3 * approach);
 
   // The ledger books the ceiling's work as wall work and still balances the kinetic energy.
   const energy_ledger& l = sim.ledger();

@@ -3,7 +3,7 @@
 // the relative motion to the loads, through the chosen contact law and rolling model.
 #include <pebble/contact/geometry.hpp>
 #include <pebble/core/pair_table.hpp>
-#include <pebble/detail/contact_history.hpp>
+#include <pebble/core/contact_history.hpp>
 #include <pebble/rolling/geometry.hpp>
 
 namespace pebble::detail {

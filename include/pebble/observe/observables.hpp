@@ -31,7 +31,7 @@ observables observe(const Simulation& sim) {
     o.angular_momentum += m * b.position[i].cross(b.velocity[i]) + b.spin_momentum(i);
   }
   sim.for_each_contact([&](const auto& c) {
-    ++(c.particle_j == c.wall ? o.wall_contacts : o.particle_contacts);
+    ++(c.on_wall() ? o.wall_contacts : o.particle_contacts);
     o.max_overlap = std::max(o.max_overlap, c.overlap);
   });
   return o;

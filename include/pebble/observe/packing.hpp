@@ -1,6 +1,8 @@
 #pragma once
 // Packing fraction of a bed of spheres in a box, by centre counting in a core region clear of
 // the walls and of the free surface.
+#include <pebble/core/particle_id.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -22,15 +24,15 @@ struct core_packing {
 template <class Simulation>
 core_packing core_packing_fraction(const Simulation& sim, double width, double margin) {
   std::vector<double> heights;
-  for (std::uint32_t i = 0; i < sim.size(); ++i) heights.push_back(sim.position(i).z());
+  for (const particle_id p : sim.particles()) heights.push_back(sim.position(p).z());
   std::sort(heights.begin(), heights.end());
   const double surface = heights[heights.size() * 95 / 100];
   double solid = 0;
-  for (std::uint32_t i = 0; i < sim.size(); ++i) {
-    const auto& x = sim.position(i);
+  for (const particle_id p : sim.particles()) {
+    const auto& x = sim.position(p);
     if (x.x() > margin && x.x() < width - margin && x.y() > margin && x.y() < width - margin &&
         x.z() > margin && x.z() < surface - margin)
-      solid += 4.0 / 3.0 * std::numbers::pi * std::pow(sim.radius(i), 3);
+      solid += 4.0 / 3.0 * std::numbers::pi * std::pow(sim.radius(p), 3);
   }
   const double core = (width - 2 * margin) * (width - 2 * margin) * (surface - 2 * margin);
   return {core > 0 ? solid / core : 0.0, surface};

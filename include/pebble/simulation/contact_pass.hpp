@@ -8,7 +8,7 @@
 #include <pebble/core/index_range.hpp>
 #include <pebble/core/inline.hpp>
 #include <pebble/core/pair_table.hpp>
-#include <pebble/detail/contact_history.hpp>
+#include <pebble/core/contact_history.hpp>
 #include <pebble/detail/contact_kernel.hpp>
 #include <pebble/observe/energy_ledger.hpp>
 #include <pebble/simulation/contact_levers.hpp>

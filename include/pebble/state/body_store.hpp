@@ -19,11 +19,8 @@ concept HasBodyStore = requires {
 template <class Shape, class Rotation, bool KeepPreviousLoads>
 using body_store = typename body_store_for<Shape, Rotation, KeepPreviousLoads>::type;
 
-}  // namespace pebble::state
-
-namespace pebble::detail {
-
-/// The orientation a store's bodies carry, or an empty tag for shapes without one.
+/// The orientation a store's bodies carry (simulation::orientation_type), or an empty tag for
+/// shapes without one (spheres).
 struct no_orientation {};
 template <class Bodies>
 struct orientation_of {
@@ -34,4 +31,4 @@ requires Bodies::has_orientation struct orientation_of<Bodies> {
   using type = typename Bodies::orientation_type;
 };
 
-}  // namespace pebble::detail
+}  // namespace pebble::state

@@ -18,7 +18,7 @@ int main() {
   sim.add(pebble::shape::sphere{0.005}, glass, {0, 0, 0.02});
   sim.time_step(0.2 * sim.rayleigh_time_step());
   sim.run(0.5);
-  const double z = sim.position(0).z();
+  const double z = sim.position({0}).z();
   std::printf("resting at z = %.6f m\n", z);
   return std::abs(z - 0.005) < 1e-4 ? 0 : 1;
 }

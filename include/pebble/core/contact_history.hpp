@@ -1,7 +1,8 @@
 #pragma once
-// The per-contact history of a simulator: the product of its policies' history types. A policy
-// without history contributes an empty member that takes no bytes.
-namespace pebble::detail {
+// The per-contact history of a simulator: the product of its policies' history types, what
+// simulation::pair_history returns. A policy without history contributes an empty member that
+// takes no bytes.
+namespace pebble {
 
 template <class Contact, class Rolling>
 struct contact_history {
@@ -15,4 +16,4 @@ struct contact_history {
   }
 };
 
-}  // namespace pebble::detail
+}  // namespace pebble
