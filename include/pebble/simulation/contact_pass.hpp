@@ -1,14 +1,14 @@
 #pragma once
 // The contact pass of a load evaluation: every element-element and element-wall contact of a
 // thread's share, through the contact law and rolling model it holds, and the visitor of the
-// touching contacts that observers use. Both build their contact frames with the same two
-// functions (pair_frame, wall_frame), so the geometry and kinematics of a contact are written
-// once. The bodies, lists, walls, pair constants, ledger and the share's load target are given
-// to it.
+// touching contacts that observers use. Both walk the contacts with the same two functions
+// (walk_pairs, walk_wall), the only places contact frames are built, so the geometry and
+// kinematics of a contact are written once. The bodies, lists, walls, pair constants, ledger and
+// the share's load target are given to it.
+#include <pebble/core/contact_history.hpp>
 #include <pebble/core/index_range.hpp>
 #include <pebble/core/inline.hpp>
 #include <pebble/core/pair_table.hpp>
-#include <pebble/core/contact_history.hpp>
 #include <pebble/detail/contact_kernel.hpp>
 #include <pebble/observe/energy_ledger.hpp>
 #include <pebble/simulation/contact_levers.hpp>
@@ -67,60 +67,34 @@ class contact_pass {
   template <class Bodies, class PairList, class Walls, class F>
   void visit_touching(const Bodies& bodies, const PairList& pair_list, const Walls& walls,
                       const pair_table_type& pairs, F&& f) const {
-    const auto& x = bodies.element_positions();
-    const auto& r = bodies.element_radii();
-    const state::drift_motion* drift = drift_of(bodies);
-    for (std::uint32_t ei = 0; ei < pair_list.rows(); ++ei) {
-      const element_side i = side_of(bodies, drift, ei, pairs);
-      for (std::uint32_t slot = pair_list.row_begin(ei); slot < pair_list.row_end(ei); ++slot) {
-        const std::uint32_t ej = pair_list.neighbor(slot);
-        const vec3 d = x[ej] - i.position;
-        const double reach = i.radius + r[ej], distance2 = d.squaredNorm();
-        if (distance2 >= reach * reach) continue;
-        const auto c = pair_frame(bodies, drift, i, ej, d, distance2, reach);
-        f(c.frame, i.pairs[bodies.material[c.body_j]], pair_list.history(slot), i.body, c.body_j);
-      }
-    }
+    const index_range rows{0, static_cast<std::uint32_t>(pair_list.rows())};
+    walk_pairs(
+        bodies, pair_list, pairs, rows, nullptr, [](std::uint32_t) {},
+        [&](std::uint32_t slot, const contact_frame& frame, const levers_type&, const pair_entry& p,
+            std::uint32_t bi, std::uint32_t bj, vec3&,
+            vec3&) { f(frame, p, pair_list.history(slot), bi, bj); },
+        [](std::uint32_t, const vec3&, const vec3&) {});
     walls.for_each_set([&](const auto& set) {
       for (std::size_t w = 0; w < set.walls.size(); ++w) {
-        const auto& wall = set.walls[w];
-        for (std::size_t k = 0; k < set.candidates[w].size(); ++k) {
-          const std::uint32_t e = set.candidates[w].element(k);
-          const double overlap = r[e] - wall.signed_distance(x[e]);
-          if (overlap <= 0) continue;
-          const wall_contact c =
-              wall_frame(bodies, drift, wall, wall.angular_velocity(), e, overlap);
-          f(c.frame, pairs(bodies.material[c.body], set.material[w]), set.candidates[w].history(k),
-            c.body, contact_record::wall);
-        }
+        const auto& candidates = set.candidates[w];
+        walk_wall(
+            bodies, set.walls[w], candidates, {0, static_cast<std::uint32_t>(candidates.size())},
+            nullptr, [](std::uint32_t) {},
+            [&](std::uint32_t k, const contact_frame& frame, const wall_point&, std::uint32_t b) {
+              f(frame, pairs(bodies.material[b], set.material[w]), candidates.history(k), b,
+                contact_record::wall);
+            });
       }
     });
   }
 
  private:
-  /// The state of element e and its body that all of e's pair contacts read.
-  struct element_side {
-    std::uint32_t body;
-    vec3 position, centre, velocity, angular_velocity;
-    vec3 drift_velocity, drift_angular_velocity;  ///< set with SeparateDrift only
-    double radius, inverse_mass, inverse_inertia;
-    const pair_entry* pairs;  ///< the pair constants of the body's material against each other
-  };
+  using levers_type = std::conditional_t<SingleElement, sphere_levers, element_levers>;
 
-  /// A touching pair: its frame, its lever arms (contact_levers.hpp) and j's body.
-  template <class Levers>
-  struct pair_contact {
-    contact_frame frame;
-    Levers levers;
-    std::uint32_t body_j;
-  };
-
-  /// A touching element-wall contact: its frame, the arm from the body's centre to the contact
-  /// point, the point and the wall's velocity there.
-  struct wall_contact {
-    contact_frame frame;
+  /// Where a wall contact acts: the arm from the body's centre to the contact point, the point,
+  /// and the wall's velocity there.
+  struct wall_point {
     vec3 arm, point, wall_velocity;
-    std::uint32_t body;
   };
 
   template <class Bodies>
@@ -129,29 +103,6 @@ class contact_pass {
       return bodies.drift_motions();
     else
       return nullptr;
-  }
-
-  template <class Bodies>
-  static element_side side_of(const Bodies& bodies,
-                              [[maybe_unused]] const state::drift_motion* drift, std::uint32_t e,
-                              const pair_table_type& pairs) noexcept {
-    const std::uint32_t b = bodies.body_of(e);
-    element_side side{b,
-                      bodies.element_positions()[e],
-                      bodies.position[b],
-                      bodies.velocity[b],
-                      bodies.angular_velocity[b],
-                      vec3{},
-                      vec3{},
-                      bodies.element_radii()[e],
-                      bodies.inverse_mass[b],
-                      bodies.rolling_inverse_inertia(b),
-                      pairs.row(bodies.material[b])};
-    if constexpr (SeparateDrift) {
-      side.drift_velocity = drift[b].velocity;
-      side.drift_angular_velocity = drift[b].angular_velocity;
-    }
-    return side;
   }
 
   /// Lever arm from a body centre to the contact point x_c = x_e + (r_e - delta/2) n of its
@@ -166,73 +117,126 @@ class contact_pass {
       return (element - centre) + (radius - 0.5 * overlap) * n;
   }
 
-  /// The frame of element i's contact with element ej, at separation d (from i to ej) with
-  /// |d|^2 = distance2 below reach^2, reach the sum of the radii.
-  template <class Bodies>
-  static auto pair_frame(const Bodies& bodies, [[maybe_unused]] const state::drift_motion* drift,
-                         const element_side& i, std::uint32_t ej, const vec3& d, double distance2,
-                         double reach) noexcept {
-    const std::uint32_t bj = bodies.body_of(ej);
-    const double rj = bodies.element_radii()[ej];
-    const double distance = std::sqrt(distance2);
-    const double overlap = reach - distance;
-    // 1/distance, R* = r_i r_j / reach and m* = 1 / (1/m_i + 1/m_j) from one division.
-    const double mass_sum = i.inverse_mass + bodies.inverse_mass[bj];
-    const double reciprocal = 1 / (distance * reach * mass_sum);
-    const vec3 n = d * (reach * mass_sum * reciprocal);
-    const auto levers = [&] {
-      if constexpr (SingleElement) {
-        return sphere_levers{n, i.radius - 0.5 * overlap, rj - 0.5 * overlap};
-      } else {
-        const vec3 arm_i = element_arm(i.position, i.centre, i.radius, overlap, n);
-        return element_levers{arm_i, (i.centre + arm_i) - bodies.position[bj]};
+  /// The one builder of pair contact frames. For the candidate pairs of the rows `rows`:
+  /// apart(slot) when the two elements do not touch; else touching(slot, frame, levers,
+  /// constants, body_i, body_j) with the contact's frame and lever arms (contact_levers.hpp);
+  /// row_done(body_i) after each row that has candidates. Element i's state is read once per
+  /// row into locals: the compiler then keeps it in registers across the row, which it does not
+  /// for the same values gathered in a struct (measured: 2 % more instructions per step).
+  template <class Bodies, class PairList, class Apart, class Touching, class RowDone>
+  void walk_pairs(const Bodies& bodies, PairList& pair_list, const pair_table_type& pairs,
+                  index_range rows, overlap_violation* violation, Apart&& apart,
+                  Touching&& touching, RowDone&& row_done) const noexcept {
+    const auto& x = bodies.element_positions();
+    const auto& r = bodies.element_radii();
+    [[maybe_unused]] const state::drift_motion* drift = drift_of(bodies);
+    for (std::uint32_t ei = rows.first; ei < rows.last; ++ei) {
+      const std::uint32_t begin = pair_list.row_begin(ei), end = pair_list.row_end(ei);
+      if (begin == end) continue;
+      const std::uint32_t bi = bodies.body_of(ei);
+      const vec3 xi = x[ei], centre_i = bodies.position[bi];
+      const vec3 vi = bodies.velocity[bi], wi = bodies.angular_velocity[bi];
+      [[maybe_unused]] vec3 drift_vi, drift_wi;
+      if constexpr (SeparateDrift) {
+        drift_vi = drift[bi].velocity;
+        drift_wi = drift[bi].angular_velocity;
       }
-    }();
-    const vec3& wj = bodies.angular_velocity[bj];
-    pair_contact<decltype(levers)> c{
-        {n, overlap,
-         levers.relative_velocity(i.velocity, i.angular_velocity, bodies.velocity[bj], wj), vec3{},
-         i.radius * rj * distance * mass_sum * reciprocal, distance * reach * reciprocal,
-         i.angular_velocity, wj, vec3{}, vec3{},
-         i.inverse_inertia + bodies.rolling_inverse_inertia(bj)},
-        levers,
-        bj};
-    if constexpr (SeparateDrift) {
-      const vec3& drift_wj = drift[bj].angular_velocity;
-      c.frame.drift_velocity = levers.relative_velocity(i.drift_velocity, i.drift_angular_velocity,
-                                                        drift[bj].velocity, drift_wj);
-      c.frame.drift_angular_velocity_i = i.drift_angular_velocity;
-      c.frame.drift_angular_velocity_j = drift_wj;
+      const double ri = r[ei], inv_mi = bodies.inverse_mass[bi];
+      const double inv_ii = bodies.rolling_inverse_inertia(bi);
+      const pair_entry* pairs_of_i = pairs.row(bodies.material[bi]);
+      vec3 force_i = vec3::Zero(), torque_i = vec3::Zero();
+      for (std::uint32_t slot = begin; slot < end; ++slot) {
+        const std::uint32_t ej = pair_list.neighbor(slot);
+        const vec3 d = x[ej] - xi;
+        const double rj = r[ej], reach = ri + rj;
+        const double distance2 = d.squaredNorm();
+        if (distance2 >= reach * reach) {
+          apart(slot);
+          continue;
+        }
+        const std::uint32_t bj = bodies.body_of(ej);
+        const double distance = std::sqrt(distance2);
+        const double overlap = reach - distance;
+        if (violation) note_overlap(*violation, bi, bj, overlap, std::min(ri, rj));
+        // 1/distance, R* = r_i r_j / reach and m* = 1 / (1/m_i + 1/m_j) from one division.
+        const double mass_sum = inv_mi + bodies.inverse_mass[bj];
+        const double reciprocal = 1 / (distance * reach * mass_sum);
+        const vec3 n = d * (reach * mass_sum * reciprocal);
+        const levers_type levers = [&]() -> levers_type {
+          if constexpr (SingleElement) {
+            return {n, ri - 0.5 * overlap, rj - 0.5 * overlap};
+          } else {
+            const vec3 arm_i = element_arm(xi, centre_i, ri, overlap, n);
+            return {arm_i, (centre_i + arm_i) - bodies.position[bj]};
+          }
+        }();
+        const vec3& wj = bodies.angular_velocity[bj];
+        contact_frame frame{n,
+                            overlap,
+                            levers.relative_velocity(vi, wi, bodies.velocity[bj], wj),
+                            vec3{},
+                            ri * rj * distance * mass_sum * reciprocal,
+                            distance * reach * reciprocal,
+                            wi,
+                            wj,
+                            vec3{},
+                            vec3{},
+                            inv_ii + bodies.rolling_inverse_inertia(bj)};
+        if constexpr (SeparateDrift) {
+          const vec3& drift_wj = drift[bj].angular_velocity;
+          frame.drift_velocity =
+              levers.relative_velocity(drift_vi, drift_wi, drift[bj].velocity, drift_wj);
+          frame.drift_angular_velocity_i = drift_wi;
+          frame.drift_angular_velocity_j = drift_wj;
+        }
+        touching(slot, frame, levers, pairs_of_i[bodies.material[bj]], bi, bj, force_i, torque_i);
+      }
+      row_done(bi, force_i, torque_i);
     }
-    return c;
   }
 
-  /// The frame of element e's contact with `wall` (turning at wall_spin) at `overlap` > 0.
-  template <class Bodies, class Wall>
-  static wall_contact wall_frame(const Bodies& bodies,
-                                 [[maybe_unused]] const state::drift_motion* drift,
-                                 const Wall& wall, const vec3& wall_spin, std::uint32_t e,
-                                 double overlap) noexcept {
-    const vec3& xe = bodies.element_positions()[e];
-    const std::uint32_t b = bodies.body_of(e);
-    const vec3 n = -wall.normal_at(xe);
-    const vec3 arm = element_arm(xe, bodies.position[b], bodies.element_radii()[e], overlap, n);
-    const vec3 point = bodies.position[b] + arm;
-    const vec3 wall_velocity = wall.velocity_at(point);
-    const vec3& wb = bodies.angular_velocity[b];
-    wall_contact c{{n, overlap, bodies.velocity[b] + wb.cross(arm) - wall_velocity, vec3{},
-                    bodies.element_radii()[e], bodies.mass(b), wb, wall_spin, vec3{}, wall_spin,
-                    bodies.rolling_inverse_inertia(b)},
-                   arm,
-                   point,
-                   wall_velocity,
-                   b};
-    if constexpr (SeparateDrift) {
-      c.frame.drift_velocity =
-          drift[b].velocity + drift[b].angular_velocity.cross(arm) - wall_velocity;
-      c.frame.drift_angular_velocity_i = drift[b].angular_velocity;
+  /// The one builder of wall contact frames: for the candidates [own.first, own.last) of
+  /// `wall`, apart(k) when candidate k does not touch it, else touching(k, frame, where, body).
+  template <class Bodies, class Wall, class Candidates, class Apart, class Touching>
+  void walk_wall(const Bodies& bodies, const Wall& wall, const Candidates& candidates,
+                 index_range own, overlap_violation* violation, Apart&& apart,
+                 Touching&& touching) const noexcept {
+    const auto& x = bodies.element_positions();
+    const auto& r = bodies.element_radii();
+    [[maybe_unused]] const state::drift_motion* drift = drift_of(bodies);
+    const vec3 wall_spin = wall.angular_velocity();
+    for (std::uint32_t k = own.first; k < own.last; ++k) {
+      const std::uint32_t e = candidates.element(k);
+      const double overlap = r[e] - wall.signed_distance(x[e]);
+      if (overlap <= 0) {
+        apart(k);
+        continue;
+      }
+      const std::uint32_t b = bodies.body_of(e);
+      if (violation) note_overlap(*violation, b, contact_record::wall, overlap, r[e]);
+      const vec3 n = -wall.normal_at(x[e]);
+      const vec3 arm = element_arm(x[e], bodies.position[b], r[e], overlap, n);
+      const vec3 point = bodies.position[b] + arm;
+      const vec3 wall_velocity = wall.velocity_at(point);
+      const vec3& wb = bodies.angular_velocity[b];
+      contact_frame frame{n,
+                          overlap,
+                          bodies.velocity[b] + wb.cross(arm) - wall_velocity,
+                          vec3{},
+                          r[e],
+                          bodies.mass(b),
+                          wb,
+                          wall_spin,
+                          vec3{},
+                          wall_spin,
+                          bodies.rolling_inverse_inertia(b)};
+      if constexpr (SeparateDrift) {
+        frame.drift_velocity =
+            drift[b].velocity + drift[b].angular_velocity.cross(arm) - wall_velocity;
+        frame.drift_angular_velocity_i = drift[b].angular_velocity;
+      }
+      touching(k, frame, wall_point{arm, point, wall_velocity}, b);
     }
-    return c;
   }
 
   void note_overlap(overlap_violation& v, std::uint32_t i, std::uint32_t j, double overlap,
@@ -246,79 +250,60 @@ class contact_pass {
                                  [[maybe_unused]] unsigned lane, load_step step,
                                  const Bodies& bodies, PairList& pair_list,
                                  const pair_table_type& pairs, Ledger& ledger) const {
-    const auto& x = bodies.element_positions();
-    const auto& r = bodies.element_radii();
-    const state::drift_motion* drift = drift_of(bodies);
-    for (std::uint32_t ei = rows.first; ei < rows.last; ++ei) {
-      const std::uint32_t begin = pair_list.row_begin(ei), end = pair_list.row_end(ei);
-      if (begin == end) continue;
-      const element_side i = side_of(bodies, drift, ei, pairs);
-      vec3 force_i = vec3::Zero(), torque_i = vec3::Zero();
-      for (std::uint32_t slot = begin; slot < end; ++slot) {
-        const std::uint32_t ej = pair_list.neighbor(slot);
-        const vec3 d = x[ej] - i.position;
-        const double reach = i.radius + r[ej];
-        const double distance2 = d.squaredNorm();
-        if (distance2 >= reach * reach) {
+    walk_pairs(
+        bodies, pair_list, pairs, rows, &violation,
+        [&](std::uint32_t slot) {
           if constexpr (Commit) pair_list.history(slot) = history_type{};
-          continue;
-        }
-        const auto c = pair_frame(bodies, drift, i, ej, d, distance2, reach);
-        note_overlap(violation, i.body, c.body_j, c.frame.overlap, std::min(i.radius, r[ej]));
-        const pair_entry& p = i.pairs[bodies.material[c.body_j]];
-        const contact_loads loads = resolve<Commit>(c.frame, p, pair_list.history(slot), step);
-        force_i += loads.force_on_i;
-        auto [torque_on_i, taken_from_j] = c.levers.torques(loads.force_on_i);  // j loses it
-        torque_i += torque_on_i;
-        if constexpr (Rolling::active) {
-          torque_i += loads.rolling.on_i;
-          taken_from_j -= loads.rolling.on_j;
-        }
-        out.subtract(c.body_j, loads.force_on_i, taken_from_j);
-        if constexpr (Ledger::enabled)
-          ledger.record(lane, {i.body, c.body_j, i.centre + c.levers.arm_i(), c.frame.normal,
-                               vec3::Zero(), loads.law.normal, loads.law.normal_elastic,
-                               loads.law.tangential, loads.rolling.on_i, loads.rolling.on_j});
-      }
-      out.force[i.body] += force_i;
-      out.torque[i.body] += torque_i;
-    }
+        },
+        [&](std::uint32_t slot, const contact_frame& frame, const levers_type& levers,
+            const pair_entry& p, std::uint32_t bi, std::uint32_t bj, vec3& force_i,
+            vec3& torque_i) {
+          const contact_loads loads = resolve<Commit>(frame, p, pair_list.history(slot), step);
+          force_i += loads.force_on_i;
+          auto [torque_on_i, taken_from_j] = levers.torques(loads.force_on_i);  // j loses it
+          torque_i += torque_on_i;
+          if constexpr (Rolling::active) {
+            torque_i += loads.rolling.on_i;
+            taken_from_j -= loads.rolling.on_j;
+          }
+          out.subtract(bj, loads.force_on_i, taken_from_j);
+          if constexpr (Ledger::enabled)
+            ledger.record(lane, {bi, bj, bodies.position[bi] + levers.arm_i(), frame.normal,
+                                 vec3::Zero(), loads.law.normal, loads.law.normal_elastic,
+                                 loads.law.tangential, loads.rolling.on_i, loads.rolling.on_j});
+        },
+        [&](std::uint32_t bi, const vec3& force_i, const vec3& torque_i) {
+          out.force[bi] += force_i;
+          out.torque[bi] += torque_i;
+        });
   }
 
   template <bool Commit, class Set, class Bodies, class Ledger>
   PEBBLE_HOT void evaluate_walls(Set& set, index_range elements, const load_target& out,
-                                 overlap_violation& violation, unsigned lane, load_step step,
-                                 const Bodies& bodies, const pair_table_type& pairs,
+                                 overlap_violation& violation, [[maybe_unused]] unsigned lane,
+                                 load_step step, const Bodies& bodies, const pair_table_type& pairs,
                                  Ledger& ledger) const {
-    const auto& x = bodies.element_positions();
-    const auto& r = bodies.element_radii();
-    const state::drift_motion* drift = drift_of(bodies);
     for (std::size_t w = 0; w < set.walls.size(); ++w) {
-      const auto& wall = set.walls[w];
       auto& candidates = set.candidates[w];
-      const vec3 wall_spin = wall.angular_velocity();
       vec3 wall_force = vec3::Zero();
-      const index_range own = candidates.within(elements);
-      for (std::uint32_t k = own.first; k < own.last; ++k) {
-        const std::uint32_t e = candidates.element(k);
-        const double overlap = r[e] - wall.signed_distance(x[e]);
-        if (overlap <= 0) {
-          if constexpr (Commit) candidates.history(k) = history_type{};
-          continue;
-        }
-        const wall_contact c = wall_frame(bodies, drift, wall, wall_spin, e, overlap);
-        note_overlap(violation, c.body, contact_record::wall, overlap, r[e]);
-        const pair_entry& p = pairs(bodies.material[c.body], set.material[w]);
-        const contact_loads loads = resolve<Commit>(c.frame, p, candidates.history(k), step);
-        out.force[c.body] += loads.force_on_i;
-        out.torque[c.body] += c.arm.cross(loads.force_on_i);
-        if constexpr (Rolling::active) out.torque[c.body] += loads.rolling.on_i;
-        wall_force -= loads.force_on_i;
-        if constexpr (Ledger::enabled)
-          ledger.record(lane, {c.body, contact_record::wall, c.point, c.frame.normal,
-                               c.wall_velocity, loads.law.normal, loads.law.normal_elastic,
-                               loads.law.tangential, loads.rolling.on_i, loads.rolling.on_j});
-      }
+      walk_wall(
+          bodies, set.walls[w], candidates, candidates.within(elements), &violation,
+          [&](std::uint32_t k) {
+            if constexpr (Commit) candidates.history(k) = history_type{};
+          },
+          [&](std::uint32_t k, const contact_frame& frame, const wall_point& where,
+              std::uint32_t b) {
+            const pair_entry& p = pairs(bodies.material[b], set.material[w]);
+            const contact_loads loads = resolve<Commit>(frame, p, candidates.history(k), step);
+            out.force[b] += loads.force_on_i;
+            out.torque[b] += where.arm.cross(loads.force_on_i);
+            if constexpr (Rolling::active) out.torque[b] += loads.rolling.on_i;
+            wall_force -= loads.force_on_i;
+            if constexpr (Ledger::enabled)
+              ledger.record(lane, {b, contact_record::wall, where.point, frame.normal,
+                                   where.wall_velocity, loads.law.normal, loads.law.normal_elastic,
+                                   loads.law.tangential, loads.rolling.on_i, loads.rolling.on_j});
+          });
       set.thread_force[lane * set.walls.size() + w] = wall_force;
     }
   }
