@@ -345,7 +345,7 @@ struct clump_bodies {
       position[b] += h * velocity[b];
       angular_velocity[b] = angular_velocity_of(b);
       if constexpr (separate_drift) {
-        drifted.motion[b] = {velocity[b], angular_velocity[b]};
+        drifted.record(b, velocity[b], angular_velocity[b]);
       }
       place_elements(b);
     }
@@ -372,8 +372,8 @@ struct clump_bodies {
       const vec3 l = angular_momentum[b] + after * torque[b];
       const auto frame = traits::frame_of(orientation[b]);
       if constexpr (separate_drift) {
-        drifted.motion[b] = {half,
-                             traits::velocity_in(frame, angular_momentum[b], inverse_inertia(b))};
+        drifted.record(b, half,
+                       traits::velocity_in(frame, angular_momentum[b], inverse_inertia(b)));
       }
       position[b] = x;
       velocity[b] = v;

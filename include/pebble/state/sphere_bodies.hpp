@@ -34,6 +34,14 @@ struct drift_motion {
 template <bool Keep>
 struct drift_velocities {
   std::vector<drift_motion> motion;
+
+  /// Stores body i's drift velocities member by member: assigning a braced drift_motion built
+  /// a temporary and copied it (2 % of the instructions of a step of bench/lammps/'s pour).
+  void record(std::uint32_t i, const vec3& v, const vec3& w) noexcept {
+    drift_motion& m = motion[i];
+    m.velocity = v;
+    m.angular_velocity = w;
+  }
 };
 template <>
 struct drift_velocities<false> {};
@@ -45,8 +53,7 @@ void reorder_loads(const std::vector<std::uint32_t>& old_of_new, std::vector<vec
                    std::vector<vec3>& torque, previous_loads<Keep>& previous,
                    drift_velocities<Keep>& drifted) {
   reorder(old_of_new, force, torque);
-  if constexpr (Keep)
-    reorder(old_of_new, previous.force, previous.torque, drifted.motion);
+  if constexpr (Keep) reorder(old_of_new, previous.force, previous.torque, drifted.motion);
 }
 
 /// A new body's loads start at zero; its drift velocities are its velocities.
@@ -174,7 +181,7 @@ struct sphere_bodies {
     for (std::uint32_t i = r.first; i < r.last; ++i) {
       position[i] += h * velocity[i];
       if constexpr (separate_drift) {
-        drifted.motion[i] = {velocity[i], angular_velocity[i]};
+        drifted.record(i, velocity[i], angular_velocity[i]);
       }
     }
   }
@@ -206,7 +213,7 @@ struct sphere_bodies {
       velocity[i] = v + after * a;
       if constexpr (separate_drift) {
         const vec3 alpha = inverse_inertia[i] * torque[i];
-        drifted.motion[i] = {v, angular_velocity[i] + before * alpha};
+        drifted.record(i, v, angular_velocity[i] + before * alpha);
         angular_velocity[i] += spin_time * alpha;
       } else {
         angular_velocity[i] += spin_time * inverse_inertia[i] * torque[i];
