@@ -16,4 +16,9 @@
 #include <pebble/rolling/models.hpp>
 #include <pebble/shape/sphere.hpp>
 #include <pebble/simulation.hpp>
+#include <pebble/wall/cylinder.hpp>
+#include <pebble/wall/disc.hpp>
+#include <pebble/wall/frustum.hpp>
 #include <pebble/wall/plane.hpp>
+#include <pebble/wall/polygon.hpp>
+#include <pebble/wall/rectangle.hpp>

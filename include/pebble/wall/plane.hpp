@@ -3,6 +3,7 @@
 // it from the side its normal points to.
 #include <pebble/core/error.hpp>
 #include <pebble/core/vec3.hpp>
+#include <pebble/wall/direction.hpp>
 
 #include <string_view>
 
@@ -19,12 +20,7 @@ struct plane {
   void prepare(std::string_view where) {
     pebble::detail::require_finite_vector(pebble::detail::concat(where, ".point"), point);
     pebble::detail::require_finite_vector(pebble::detail::concat(where, ".velocity"), velocity);
-    pebble::detail::require_finite_vector(pebble::detail::concat(where, ".normal"), normal);
-    const double length = normal.norm();
-    if (!(length > 0))
-      throw invalid_parameter(
-          pebble::detail::concat(where, ".normal has length ", length, "; allowed range (0, inf)"));
-    normal /= length;
+    normal = detail::unit_direction(pebble::detail::concat(where, ".normal"), normal);
   }
 
   /// Distance of x from the plane, positive on the domain side [m].

@@ -1,0 +1,72 @@
+#pragma once
+// A finite cylindrical wall: the lateral surface of radius R around the segment that starts at
+// `base` and runs `length` along `axis`, touched from inside (a vessel, a drum) or from outside
+// (a shaft, a pillar); static or translating at a constant velocity. Beyond either end an element
+// meets the rim circle, and the contact is with the nearest rim point (a sphere-edge contact,
+// normal from that point to the element's centre), so an element sliding over the edge feels a
+// force that turns continuously from the surface's normal to the edge's. End caps are walls of
+// their own (wall::disc): an element in the corner of a closed vessel then has both contacts.
+#include <pebble/core/error.hpp>
+#include <pebble/core/vec3.hpp>
+#include <pebble/wall/direction.hpp>
+#include <pebble/wall/side.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <string_view>
+
+namespace pebble::wall {
+
+struct cylinder {
+  vec3 base = vec3::Zero();   ///< centre of the first end circle [m]
+  vec3 axis = vec3::UnitZ();  ///< from the first end towards the second; normalised when added
+  double radius = 0;          ///< [m], > 0
+  double length = 0;          ///< [m], > 0
+  side touched_from = side::inside;
+  vec3 velocity = vec3::Zero();  ///< translation velocity [m/s]
+
+  static constexpr std::string_view name = "cylinder";
+
+  /// Validates and normalises; called by simulation::add_wall.
+  void prepare(std::string_view where) {
+    using pebble::detail::concat;
+    pebble::detail::require_finite_vector(concat(where, ".base"), base);
+    pebble::detail::require_finite_vector(concat(where, ".velocity"), velocity);
+    axis = detail::unit_direction(concat(where, ".axis"), axis);
+    pebble::detail::require_positive(concat(where, ".radius"), radius);
+    pebble::detail::require_positive(concat(where, ".length"), length);
+  }
+
+  /// Distance of x from the surface [m]: on the elements' side positive, behind the surface
+  /// negative (along the lateral surface); beyond the ends the distance to the nearest rim point.
+  double signed_distance(const vec3& x) const noexcept { return nearest(x).distance; }
+  /// Unit normal at the nearest surface point, pointing towards x's side.
+  vec3 normal_at(const vec3& x) const noexcept { return nearest(x).normal; }
+  vec3 velocity_at(const vec3&) const noexcept { return velocity; }
+  vec3 angular_velocity() const noexcept { return vec3::Zero(); }
+  void advance(double h) noexcept { base += h * velocity; }
+  double displacement(double h) const noexcept { return h * velocity.norm(); }
+
+  struct surface_point {
+    double distance;
+    vec3 normal;
+  };
+
+  surface_point nearest(const vec3& x) const noexcept {
+    const vec3 offset = x - base;
+    const double along = offset.dot(axis);
+    const vec3 radial = offset - along * axis;
+    const double rho = radial.norm();
+    const vec3 outward = detail::outward(radial, rho, radius, axis);
+    if (along >= 0 && along <= length) {
+      if (touched_from == side::inside) return {radius - rho, -outward};
+      return {rho - radius, outward};
+    }
+    const vec3 rim = base + std::clamp(along, 0.0, length) * axis + radius * outward;
+    const vec3 from_rim = x - rim;
+    const double d = from_rim.norm();
+    return {d, d > 0 ? vec3(from_rim / d) : vec3((along < 0 ? -1.0 : 1.0) * axis)};
+  }
+};
+
+}  // namespace pebble::wall

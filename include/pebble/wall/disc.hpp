@@ -1,0 +1,68 @@
+#pragma once
+// A flat disc or annulus wall (a vessel's base or lid, a stamp, a ring): the points of the plane
+// through `centre` with normal `normal` whose distance from the centre lies in
+// [inner_radius, radius]; touched from both sides, static or translating at a constant velocity.
+// An element beside the face (its centre projects outside the annulus) meets the nearest rim
+// point, a sphere-edge contact with its normal from that point to the element's centre.
+#include <pebble/core/error.hpp>
+#include <pebble/core/vec3.hpp>
+#include <pebble/wall/direction.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <string_view>
+
+namespace pebble::wall {
+
+struct disc {
+  vec3 centre = vec3::Zero();    ///< [m]
+  vec3 normal = vec3::UnitZ();   ///< either face's normal; normalised when added
+  double radius = 0;             ///< outer radius [m], > 0
+  double inner_radius = 0;       ///< the hole of an annulus [m], in [0, radius)
+  vec3 velocity = vec3::Zero();  ///< translation velocity [m/s]
+
+  static constexpr std::string_view name = "disc";
+
+  /// Validates and normalises; called by simulation::add_wall.
+  void prepare(std::string_view where) {
+    using pebble::detail::concat;
+    pebble::detail::require_finite_vector(concat(where, ".centre"), centre);
+    pebble::detail::require_finite_vector(concat(where, ".velocity"), velocity);
+    normal = detail::unit_direction(concat(where, ".normal"), normal);
+    pebble::detail::require_positive(concat(where, ".radius"), radius);
+    pebble::detail::require_in_range(concat(where, ".inner_radius"), inner_radius, 0.0,
+                                     pebble::detail::bound::closed, radius,
+                                     pebble::detail::bound::open);
+  }
+
+  /// Distance of x from the nearest point of the disc [m], never negative: both faces are
+  /// surfaces.
+  double signed_distance(const vec3& x) const noexcept { return nearest(x).distance; }
+  /// Unit normal at the nearest point, pointing towards x.
+  vec3 normal_at(const vec3& x) const noexcept { return nearest(x).normal; }
+  vec3 velocity_at(const vec3&) const noexcept { return velocity; }
+  vec3 angular_velocity() const noexcept { return vec3::Zero(); }
+  void advance(double h) noexcept { centre += h * velocity; }
+  double displacement(double h) const noexcept { return h * velocity.norm(); }
+
+  struct surface_point {
+    double distance;
+    vec3 normal;
+  };
+
+  surface_point nearest(const vec3& x) const noexcept {
+    const vec3 offset = x - centre;
+    const double height = offset.dot(normal);
+    const vec3 in_plane = offset - height * normal;
+    const double rho = in_plane.norm();
+    const vec3 face_normal = height < 0 ? vec3(-normal) : normal;
+    if (rho >= inner_radius && rho <= radius) return {std::abs(height), face_normal};
+    const vec3 outward = detail::outward(in_plane, rho, radius, normal);
+    const vec3 rim = centre + std::clamp(rho, inner_radius, radius) * outward;
+    const vec3 from_rim = x - rim;
+    const double d = from_rim.norm();
+    return {d, d > 0 ? vec3(from_rim / d) : face_normal};
+  }
+};
+
+}  // namespace pebble::wall

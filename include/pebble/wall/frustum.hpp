@@ -1,0 +1,87 @@
+#pragma once
+// A conical wall, a cone or a frustum (a hopper, a funnel, a coater's tapered wall): the surface
+// of revolution about the segment that starts at `base` and runs `length` along `axis`, whose
+// radius changes linearly from start_radius to end_radius; touched from inside or outside,
+// static or translating at a constant velocity. In the half-plane through the axis and a point
+// the surface is a segment, so the nearest surface point is the nearest point of that segment:
+// its interior gives the distance along the surface's normal (signed: negative behind the
+// surface), its ends the distance to a rim circle (a sphere-edge contact, as for wall::cylinder).
+#include <pebble/core/error.hpp>
+#include <pebble/core/vec3.hpp>
+#include <pebble/wall/direction.hpp>
+#include <pebble/wall/side.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <string_view>
+
+namespace pebble::wall {
+
+struct frustum {
+  vec3 base = vec3::Zero();   ///< centre of the first end circle [m]
+  vec3 axis = vec3::UnitZ();  ///< from the first end towards the second; normalised when added
+  double length = 0;          ///< [m], > 0
+  double start_radius = 0;    ///< radius at `base` [m], >= 0
+  double end_radius = 0;      ///< radius at the second end [m], >= 0, not both zero
+  side touched_from = side::inside;
+  vec3 velocity = vec3::Zero();  ///< translation velocity [m/s]
+
+  static constexpr std::string_view name = "frustum";
+
+  /// Validates and normalises; called by simulation::add_wall.
+  void prepare(std::string_view where) {
+    using pebble::detail::concat;
+    pebble::detail::require_finite_vector(concat(where, ".base"), base);
+    pebble::detail::require_finite_vector(concat(where, ".velocity"), velocity);
+    axis = detail::unit_direction(concat(where, ".axis"), axis);
+    pebble::detail::require_positive(concat(where, ".length"), length);
+    pebble::detail::require_non_negative(concat(where, ".start_radius"), start_radius);
+    pebble::detail::require_non_negative(concat(where, ".end_radius"), end_radius);
+    if (!(start_radius + end_radius > 0))
+      throw invalid_parameter(
+          concat(where, ".start_radius + end_radius = 0; allowed range (0, inf)"));
+  }
+
+  /// Distance of x from the surface [m]: positive on the elements' side, negative behind the
+  /// surface; beyond the ends the distance to the nearest rim point.
+  double signed_distance(const vec3& x) const noexcept { return nearest(x).distance; }
+  /// Unit normal at the nearest surface point, pointing towards x's side.
+  vec3 normal_at(const vec3& x) const noexcept { return nearest(x).normal; }
+  vec3 velocity_at(const vec3&) const noexcept { return velocity; }
+  vec3 angular_velocity() const noexcept { return vec3::Zero(); }
+  void advance(double h) noexcept { base += h * velocity; }
+  double displacement(double h) const noexcept { return h * velocity.norm(); }
+
+  struct surface_point {
+    double distance;
+    vec3 normal;
+  };
+
+  surface_point nearest(const vec3& x) const noexcept {
+    const vec3 offset = x - base;
+    const double along = offset.dot(axis);
+    const vec3 radial = offset - along * axis;
+    const double rho = radial.norm();
+    const vec3 outward = detail::outward(radial, rho, std::max(start_radius, end_radius), axis);
+    // The meridian segment from (0, start_radius) to (length, end_radius), in (along, rho).
+    const double dt = length, dr = end_radius - start_radius;
+    const double pt = along, pr = rho - start_radius;
+    const double s = (pt * dt + pr * dr) / (dt * dt + dr * dr);
+    if (s > 0 && s < 1) {
+      // Unit normal of the segment towards the axis side: (dr, -dt) / |(dt, dr)|.
+      const double inverse_length = 1 / std::sqrt(dt * dt + dr * dr);
+      const double nt = dr * inverse_length, nr = -dt * inverse_length;
+      const double towards_axis = pt * nt + pr * nr;
+      const vec3 inward = nt * axis + nr * outward;
+      if (touched_from == side::inside) return {towards_axis, inward};
+      return {-towards_axis, -inward};
+    }
+    const double end = s <= 0 ? 0.0 : length, radius = s <= 0 ? start_radius : end_radius;
+    const double qt = along - end, qr = rho - radius;
+    const double d = std::hypot(qt, qr);
+    if (d > 0) return {d, (qt * axis + qr * outward) / d};
+    return {0.0, (touched_from == side::inside ? -1.0 : 1.0) * outward};
+  }
+};
+
+}  // namespace pebble::wall

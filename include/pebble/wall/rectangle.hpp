@@ -1,0 +1,74 @@
+#pragma once
+// A finite rectangular plate (a flow box's middle plate, a baffle, a gate): the points
+// centre + a u + b v with |a| <= 1 and |b| <= 1, for two perpendicular half-side vectors u and
+// v; touched from both faces and at its rim, static or translating at a constant velocity. The
+// contact is with the nearest point of the plate: over a face its projection (normal along the
+// plate's normal), beside it the nearest point of an edge or a corner (a sphere-edge or
+// sphere-vertex contact, normal from that point to the element's centre).
+#include <pebble/core/error.hpp>
+#include <pebble/core/vec3.hpp>
+#include <pebble/wall/direction.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <string_view>
+
+namespace pebble::wall {
+
+struct rectangle {
+  vec3 centre = vec3::Zero();        ///< [m]
+  vec3 direction_u = vec3::UnitX();  ///< along one pair of sides; normalised when added
+  vec3 direction_v = vec3::UnitY();  ///< along the other pair, perpendicular to u; normalised
+  double half_length_u = 0;          ///< half the length of the sides along u [m], > 0
+  double half_length_v = 0;          ///< half the length of the sides along v [m], > 0
+  vec3 velocity = vec3::Zero();      ///< translation velocity [m/s]
+
+  static constexpr std::string_view name = "rectangle";
+
+  /// Validates and normalises; called by simulation::add_wall.
+  void prepare(std::string_view where) {
+    using pebble::detail::concat;
+    pebble::detail::require_finite_vector(concat(where, ".centre"), centre);
+    pebble::detail::require_finite_vector(concat(where, ".velocity"), velocity);
+    direction_u = detail::unit_direction(concat(where, ".direction_u"), direction_u);
+    direction_v = detail::unit_direction(concat(where, ".direction_v"), direction_v);
+    pebble::detail::require_in_range(
+        concat(where, ": the cosine of the angle between direction_u and direction_v"),
+        direction_u.dot(direction_v), -1e-9, pebble::detail::bound::closed, 1e-9,
+        pebble::detail::bound::closed);
+    direction_v = (direction_v - direction_v.dot(direction_u) * direction_u).normalized();
+    pebble::detail::require_positive(concat(where, ".half_length_u"), half_length_u);
+    pebble::detail::require_positive(concat(where, ".half_length_v"), half_length_v);
+  }
+
+  /// Distance of x from the nearest point of the plate [m], never negative.
+  double signed_distance(const vec3& x) const noexcept { return nearest(x).distance; }
+  /// Unit normal at the nearest point, pointing towards x.
+  vec3 normal_at(const vec3& x) const noexcept { return nearest(x).normal; }
+  vec3 velocity_at(const vec3&) const noexcept { return velocity; }
+  vec3 angular_velocity() const noexcept { return vec3::Zero(); }
+  void advance(double h) noexcept { centre += h * velocity; }
+  double displacement(double h) const noexcept { return h * velocity.norm(); }
+  /// The plate's unit normal, direction_u x direction_v.
+  vec3 normal() const noexcept { return direction_u.cross(direction_v); }
+
+  struct surface_point {
+    double distance;
+    vec3 normal;
+  };
+
+  surface_point nearest(const vec3& x) const noexcept {
+    const vec3 offset = x - centre, n = normal();
+    const double a = offset.dot(direction_u), b = offset.dot(direction_v), height = offset.dot(n);
+    const vec3 face_normal = height < 0 ? vec3(-n) : n;
+    if (std::abs(a) <= half_length_u && std::abs(b) <= half_length_v)
+      return {std::abs(height), face_normal};
+    const vec3 edge_point = centre + std::clamp(a, -half_length_u, half_length_u) * direction_u +
+                            std::clamp(b, -half_length_v, half_length_v) * direction_v;
+    const vec3 from_edge = x - edge_point;
+    const double d = from_edge.norm();
+    return {d, d > 0 ? vec3(from_edge / d) : face_normal};
+  }
+};
+
+}  // namespace pebble::wall

@@ -1,0 +1,330 @@
+// The finite cylinder and the disc/annulus walls: their contact geometry against closed forms
+// (face, rim and degenerate points, an axis in a general direction), their refusal of bad
+// parameters, and impacts through the simulation that rebound with the requested restitution.
+#include <pebble/pebble.hpp>
+
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <support/bundle.hpp>
+#include <support/errors.hpp>
+#include <support/scenes.hpp>
+
+namespace {
+
+using namespace pebble;
+
+bool same(const vec3& a, const vec3& b, double tolerance = 1e-12) {
+  return (a - b).norm() <= tolerance;
+}
+
+/// An orthonormal frame around a general axis, so that no test relies on a coordinate axis.
+struct frame {
+  vec3 axis = vec3(1, 2, -2).normalized();
+  vec3 across = wall::detail::any_perpendicular(axis);
+  vec3 third = axis.cross(across);
+};
+
+wall::cylinder prepared(wall::cylinder c) {
+  c.prepare("test");
+  return c;
+}
+
+template <class Wall>
+Wall prepared_wall(Wall w) {
+  w.prepare("test");
+  return w;
+}
+
+wall::disc prepared(wall::disc d) {
+  return prepared_wall(d);
+}
+
+using cylinder_config = test::bundle<contact::hertz_mindlin, rolling::none,
+                                     integrate::velocity_verlet, false, shape::sphere>;
+struct finite_wall_config : cylinder_config {
+  using walls =
+      pebble::walls<wall::cylinder, wall::disc, wall::rectangle, wall::polygon, wall::frustum>;
+};
+
+}  // namespace
+
+TEST_CASE("cylinder geometry: lateral surface from either side, rims beyond the ends") {
+  const frame f;
+  const vec3 base(0.1, -0.2, 0.3);
+  const double radius = 0.05, length = 0.2;
+  const auto inside =
+      prepared({.base = base, .axis = 3.0 * f.axis, .radius = radius, .length = length});
+  const auto outside = prepared({.base = base,
+                                 .axis = f.axis,
+                                 .radius = radius,
+                                 .length = length,
+                                 .touched_from = wall::side::outside});
+  CHECK(same(inside.axis, f.axis));  // normalised when prepared
+
+  SUBCASE("between the ends: R - rho inside, rho - R outside, normals radial") {
+    for (const double rho : {0.0, 0.01, 0.049, 0.05, 0.07}) {
+      const vec3 x = base + 0.12 * f.axis + rho * f.across;
+      CAPTURE(rho);
+      CHECK(inside.signed_distance(x) == doctest::Approx(radius - rho).epsilon(1e-12));
+      CHECK(outside.signed_distance(x) == doctest::Approx(rho - radius).epsilon(1e-12));
+      if (rho > 0) {
+        CHECK(same(inside.normal_at(x), -f.across));
+        CHECK(same(outside.normal_at(x), f.across));
+      }
+      CHECK(std::abs(inside.normal_at(x).dot(f.axis)) < 1e-12);  // on the axis too
+      CHECK(inside.normal_at(x).norm() == doctest::Approx(1.0));
+    }
+  }
+  SUBCASE("beyond an end: the distance to the nearest rim point, normal from it") {
+    const double beyond = 0.003, rho = 0.047;
+    const vec3 x = base + (length + beyond) * f.axis + rho * f.third;
+    const vec3 rim = base + length * f.axis + radius * f.third;
+    const double expected = std::hypot(beyond, radius - rho);
+    CHECK(inside.signed_distance(x) == doctest::Approx(expected).epsilon(1e-12));
+    CHECK(same(inside.normal_at(x), (x - rim) / expected));
+    const vec3 below = base - beyond * f.axis + 0.06 * f.across;  // outside and below
+    CHECK(outside.signed_distance(below) ==
+          doctest::Approx(std::hypot(beyond, 0.06 - radius)).epsilon(1e-12));
+  }
+  SUBCASE("continuous across the end planes") {
+    for (const double rho : {0.02, 0.045}) {
+      const vec3 in = base + (length - 1e-12) * f.axis + rho * f.across;
+      const vec3 out = base + (length + 1e-12) * f.axis + rho * f.across;
+      CHECK(inside.signed_distance(out) - inside.signed_distance(in) == doctest::Approx(0.0));
+    }
+  }
+  SUBCASE("a translating cylinder carries its surface velocity and moves its base") {
+    auto moving = inside;
+    moving.velocity = {0, 0, 0.2};
+    CHECK(same(moving.velocity_at(base), {0, 0, 0.2}));
+    CHECK(moving.displacement(0.5) == doctest::Approx(0.1));
+    moving.advance(0.5);
+    CHECK(same(moving.base, base + vec3(0, 0, 0.1)));
+  }
+}
+
+TEST_CASE("disc geometry: both faces, the outer and the inner rim") {
+  const frame f;
+  const vec3 centre(0.2, 0.1, -0.3);
+  const auto annulus =
+      prepared({.centre = centre, .normal = -2.0 * f.axis, .radius = 0.05, .inner_radius = 0.01});
+  CHECK(same(annulus.normal, -f.axis));
+  SUBCASE("over the face, on either side") {
+    const vec3 above = centre + 0.004 * f.axis + 0.03 * f.across;
+    const vec3 beneath = centre - 0.004 * f.axis + 0.03 * f.across;
+    CHECK(annulus.signed_distance(above) == doctest::Approx(0.004).epsilon(1e-12));
+    CHECK(annulus.signed_distance(beneath) == doctest::Approx(0.004).epsilon(1e-12));
+    CHECK(same(annulus.normal_at(above), f.axis));
+    CHECK(same(annulus.normal_at(beneath), -f.axis));
+  }
+  SUBCASE("beside the outer rim, and over the hole") {
+    const vec3 beside = centre + 0.002 * f.axis + 0.053 * f.third;
+    const vec3 rim = centre + 0.05 * f.third;
+    CHECK(annulus.signed_distance(beside) ==
+          doctest::Approx(std::hypot(0.002, 0.003)).epsilon(1e-12));
+    CHECK(same(annulus.normal_at(beside), (beside - rim).normalized()));
+    const vec3 hole = centre - 0.001 * f.axis + 0.006 * f.across;
+    CHECK(annulus.signed_distance(hole) ==
+          doctest::Approx(std::hypot(0.001, 0.004)).epsilon(1e-12));
+    CHECK(same(annulus.normal_at(hole), (hole - (centre + 0.01 * f.across)).normalized()));
+    // Over the centre of the hole every inner-rim point is as near: the distance is still exact.
+    CHECK(annulus.signed_distance(centre + 0.001 * f.axis) ==
+          doctest::Approx(std::hypot(0.001, 0.01)).epsilon(1e-12));
+  }
+}
+
+TEST_CASE("finite walls refuse bad parameters, naming them") {
+  const auto refused = [](auto wall) { return test::message_of([&] { wall.prepare("w"); }); };
+  CHECK(test::contains(refused(wall::cylinder{.axis = vec3::Zero(), .radius = 1, .length = 1}),
+                       "w.axis has length 0; allowed range (0, inf)"));
+  CHECK(test::contains(refused(wall::cylinder{.radius = 0, .length = 1}),
+                       "w.radius = 0 is outside the allowed range (0, inf)"));
+  CHECK(test::contains(refused(wall::cylinder{.radius = 1, .length = -2}),
+                       "w.length = -2 is outside the allowed range (0, inf)"));
+  CHECK(test::contains(refused(wall::cylinder{.base = vec3(0, NAN, 0), .radius = 1, .length = 1}),
+                       "w.base"));
+  CHECK(test::contains(refused(wall::disc{.radius = 1, .inner_radius = 1}),
+                       "w.inner_radius = 1 is outside the allowed range [0, 1)"));
+  CHECK(test::contains(refused(wall::disc{.normal = vec3::Zero(), .radius = 1}),
+                       "w.normal has length 0; allowed range (0, inf)"));
+}
+
+TEST_CASE(
+    "a sphere thrown at the inside of a cylinder and onto a disc rebounds with the "
+    "requested restitution") {
+  // Both are normal impacts on a surface the contact law treats as flat (R* = r): the achieved
+  // restitution is the requested one to 1e-3 at this step (tests/verification/normal_impact.cpp).
+  const test::glass_and_wall m;
+  const double r = 0.002, v = 0.5;
+  SUBCASE("cylinder, radially outwards from near the axis") {
+    simulation<finite_wall_config> sim(m.mats);
+    const frame f;
+    sim.add_wall(wall::cylinder{.base = {0, 0, 0}, .axis = f.axis, .radius = 0.02, .length = 0.1},
+                 m.steel);
+    const vec3 start = 0.05 * f.axis + (0.02 - r - 1e-5) * f.across;
+    const particle_id p = sim.add(shape::sphere{r}, m.glass, start, v * f.across);
+    sim.time_step(0.02 * sim.rayleigh_time_step());
+    while (sim.velocity(p).dot(f.across) > 0 || sim.force(p).norm() > 0) sim.step();
+    CHECK(-sim.velocity(p).dot(f.across) / v == doctest::Approx(0.5).epsilon(2e-3));
+    CHECK(std::abs(sim.velocity(p).dot(f.axis)) < 1e-9 * v);  // the contact pushed radially
+  }
+  SUBCASE("annulus face, and past its rim a sphere falls by") {
+    simulation<finite_wall_config> sim(m.mats);
+    sim.add_wall(wall::disc{.centre = {0, 0, 0}, .radius = 0.02, .inner_radius = 0.005}, m.steel);
+    const particle_id hit = sim.add(shape::sphere{r}, m.glass, {0.01, 0, r + 1e-5}, {0, 0, -v});
+    const particle_id miss = sim.add(shape::sphere{r}, m.glass, {0.03, 0, r + 1e-5}, {0, 0, -v});
+    sim.time_step(0.02 * sim.rayleigh_time_step());
+    while (sim.velocity(hit).z() < 0 || sim.force(hit).norm() > 0) sim.step();
+    CHECK(sim.velocity(hit).z() / v == doctest::Approx(0.5).epsilon(2e-3));
+    CHECK(sim.velocity(miss).z() == -v);  // beyond the rim by more than its radius: no contact
+  }
+}
+
+TEST_CASE("rectangle and polygon geometry: faces, edges and corners") {
+  const frame f;
+  const vec3 centre(0.05, 0.0, 0.1);
+  const auto plate = prepared_wall(wall::rectangle{.centre = centre,
+                                                   .direction_u = 2.0 * f.across,
+                                                   .direction_v = f.third,
+                                                   .half_length_u = 0.03,
+                                                   .half_length_v = 0.01});
+  const vec3 n = f.across.cross(f.third);
+  // The same rectangle as a polygon, counter-clockwise about n.
+  const auto outline = prepared_wall(wall::polygon(
+      {centre - 0.03 * f.across - 0.01 * f.third, centre + 0.03 * f.across - 0.01 * f.third,
+       centre + 0.03 * f.across + 0.01 * f.third, centre - 0.03 * f.across + 0.01 * f.third}));
+  CHECK(same(outline.normal(), n));
+  CHECK(same(plate.normal(), n));
+  struct probe {
+    vec3 x;
+    double distance;
+    vec3 normal;
+  };
+  const vec3 corner = centre + 0.03 * f.across + 0.01 * f.third;
+  const vec3 beyond_corner = corner + 0.002 * f.across + 0.001 * f.third - 0.002 * n;
+  const probe probes[] = {
+      {centre + 0.02 * f.across + 0.004 * n, 0.004, n},  // over a face
+      {centre - 0.01 * f.third - 0.003 * n, 0.003, -n},  // under the other face
+      {centre + 0.033 * f.across + 0.004 * n, 0.005,     // beside an edge
+       (0.003 * f.across + 0.004 * n) / 0.005},
+      {beyond_corner, std::sqrt(4e-6 + 1e-6 + 4e-6), (beyond_corner - corner).normalized()},
+  };
+  for (const probe& p : probes) {
+    CAPTURE(p.distance);
+    CHECK(plate.signed_distance(p.x) == doctest::Approx(p.distance).epsilon(1e-12));
+    CHECK(same(plate.normal_at(p.x), p.normal));
+    CHECK(outline.signed_distance(p.x) == doctest::Approx(p.distance).epsilon(1e-12));
+    CHECK(same(outline.normal_at(p.x), p.normal));
+  }
+  SUBCASE("a triangle: the nearest of its three edges and vertices") {
+    const auto triangle = prepared_wall(wall::polygon({{0, 0, 0}, {0.1, 0, 0}, {0, 0.1, 0}}));
+    CHECK(same(triangle.normal(), vec3::UnitZ()));
+    // Beside the hypotenuse, in the plane: the distance to the line x + y = 0.1.
+    const vec3 x(0.06, 0.06, 0);
+    CHECK(triangle.signed_distance(x) == doctest::Approx(0.02 / std::sqrt(2.0)).epsilon(1e-12));
+    CHECK(same(triangle.normal_at(x), vec3(1, 1, 0).normalized()));
+    CHECK(triangle.signed_distance({-0.003, -0.004, 0}) == doctest::Approx(0.005).epsilon(1e-12));
+  }
+}
+
+TEST_CASE("frustum geometry: along the slanted surface, at the rims, and as a cylinder") {
+  const frame f;
+  const vec3 base(0, 0.1, 0);
+  const double length = 0.1, r0 = 0.02, r1 = 0.05;  // a hopper widening along the axis
+  const auto hopper = prepared_wall(wall::frustum{
+      .base = base, .axis = f.axis, .length = length, .start_radius = r0, .end_radius = r1});
+  const double slant = std::hypot(length, r1 - r0);
+  SUBCASE("inside, over the surface: the distance to the slanted line, normal up and in") {
+    const double t = 0.04, rho = 0.02;
+    const vec3 x = base + t * f.axis + rho * f.third;
+    const double surface_radius = r0 + (r1 - r0) * t / length;
+    CHECK(hopper.signed_distance(x) ==
+          doctest::Approx((surface_radius - rho) * length / slant).epsilon(1e-12));
+    const vec3 inward = ((r1 - r0) * f.axis - length * f.third) / slant;
+    CHECK(same(hopper.normal_at(x), inward));
+    CHECK(hopper.normal_at(x).dot(f.axis) > 0);  // material rests on a hopper's wall
+  }
+  SUBCASE("beyond the narrow end: the distance to the outlet's rim") {
+    const vec3 x = base - 0.003 * f.axis + 0.019 * f.third;
+    CHECK(hopper.signed_distance(x) == doctest::Approx(std::hypot(0.003, 0.001)).epsilon(1e-12));
+  }
+  SUBCASE("equal radii make it the cylinder") {
+    const auto straight = prepared_wall(wall::frustum{.base = base,
+                                                      .axis = f.axis,
+                                                      .length = length,
+                                                      .start_radius = r1,
+                                                      .end_radius = r1,
+                                                      .touched_from = wall::side::outside});
+    const auto cylinder = prepared(wall::cylinder{.base = base,
+                                                  .axis = f.axis,
+                                                  .radius = r1,
+                                                  .length = length,
+                                                  .touched_from = wall::side::outside});
+    for (const vec3& x : {vec3(base + 0.05 * f.axis + 0.06 * f.across),
+                         vec3(base + 0.105 * f.axis + 0.052 * f.third),
+                         vec3(base - 0.01 * f.axis + 0.01 * f.across)}) {
+      CHECK(straight.signed_distance(x) == doctest::Approx(cylinder.signed_distance(x)));
+      CHECK(same(straight.normal_at(x), cylinder.normal_at(x), 1e-12));
+    }
+  }
+}
+
+TEST_CASE("plates and cones refuse bad parameters, naming them") {
+  const auto refused = [](auto wall) { return test::message_of([&] { wall.prepare("w"); }); };
+  CHECK(test::contains(refused(wall::rectangle{.direction_u = {1, 0, 0},
+                                               .direction_v = {1, 1, 0},
+                                               .half_length_u = 1,
+                                               .half_length_v = 1}),
+                       "w: the cosine of the angle between direction_u and direction_v = "));
+  CHECK(test::contains(refused(wall::rectangle{.half_length_u = 1, .half_length_v = 0}),
+                       "w.half_length_v = 0 is outside the allowed range (0, inf)"));
+  CHECK(test::contains(refused(wall::polygon({{0, 0, 0}, {1, 0, 0}})),
+                       "w.vertices has 2 points; allowed range [3, inf)"));
+  CHECK(test::contains(refused(wall::polygon({{0, 0, 0}, {1, 0, 0}, {1, 0, 0}, {0, 1, 0}})),
+                       "w.vertices[1] to the next: edge length 0"));
+  CHECK(test::contains(refused(wall::polygon({{0, 0, 0}, {1, 0, 0}, {1, 1, 0.1}, {0, 1, 0}})),
+                       "off the plane of the others"));
+  CHECK(test::contains(refused(wall::polygon({{0, 0, 0}, {1, 0, 0}, {0.2, 0.2, 0}, {0, 1, 0}})),
+                       "(a polygon wall must be convex)"));
+  CHECK(test::contains(refused(wall::polygon({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}})),
+                       "w: the outline's area vector has length 0"));
+  CHECK(test::contains(refused(wall::frustum{.length = 1, .start_radius = 0, .end_radius = 0}),
+                       "w.start_radius + end_radius = 0; allowed range (0, inf)"));
+  CHECK(test::contains(refused(wall::frustum{.length = 1, .start_radius = -1, .end_radius = 1}),
+                       "w.start_radius = -1 is outside the allowed range [0, inf)"));
+}
+
+TEST_CASE("a sphere moved across a plate's edge feels a force that turns continuously") {
+  // Frictionless, pressed onto a rectangle by a fixed overlap, a sphere is moved across the edge
+  // at x = 0.01: over the face it carries the force of that overlap along the normal; past the
+  // edge the contact is with the edge, the overlap r - d falls smoothly to zero and the force
+  // points from the edge to the centre. Extending the face contact instead would keep the full
+  // force up to x = 0.01 + r and then drop it.
+  const test::glass_and_wall m({.restitution = 1, .friction = 0},
+                               {.restitution = 1, .friction = 0});
+  simulation<finite_wall_config> sim(m.mats);
+  const double r = 0.002, depth = 1e-6, edge = 0.01;
+  sim.add_wall(wall::rectangle{.half_length_u = edge, .half_length_v = edge}, m.steel);
+  const particle_id p = sim.add(shape::sphere{r}, m.glass, {edge - 5e-4, 0, r - depth});
+  sim.time_step(1e-7);
+  const auto force_at = [&](double x) {
+    sim.set_position(p, {x, 0, r - depth});
+    sim.update_loads();
+    return sim.force(p);
+  };
+  const double face = force_at(edge - 5e-4).norm();
+  REQUIRE(face > 0);
+  CHECK((force_at(edge + 1e-9) - force_at(edge - 1e-9)).norm() <= 1e-6 * face);
+  const double reach = std::sqrt(r * r - (r - depth) * (r - depth));  // where the overlap ends
+  double previous = face, largest_jump = 0;
+  for (int k = 1; k <= 100; ++k) {
+    const double x = edge + 1.2 * reach * k / 100;
+    const vec3 f = force_at(x);
+    largest_jump = std::max(largest_jump, std::abs(f.norm() - previous));
+    previous = f.norm();
+    if (f.norm() > 0) CHECK(same(f.normalized(), vec3(x - edge, 0, r - depth).normalized(), 1e-9));
+  }
+  CHECK(largest_jump < 0.1 * face);
+  CHECK(force_at(edge + 1.01 * reach).norm() == 0.0);
+}
