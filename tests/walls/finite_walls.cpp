@@ -262,8 +262,8 @@ TEST_CASE("frustum geometry: along the slanted surface, at the rims, and as a cy
                                                   .length = length,
                                                   .touched_from = wall::side::outside});
     for (const vec3& x : {vec3(base + 0.05 * f.axis + 0.06 * f.across),
-                         vec3(base + 0.105 * f.axis + 0.052 * f.third),
-                         vec3(base - 0.01 * f.axis + 0.01 * f.across)}) {
+                          vec3(base + 0.105 * f.axis + 0.052 * f.third),
+                          vec3(base - 0.01 * f.axis + 0.01 * f.across)}) {
       CHECK(straight.signed_distance(x) == doctest::Approx(cylinder.signed_distance(x)));
       CHECK(same(straight.normal_at(x), cylinder.normal_at(x), 1e-12));
     }
@@ -327,4 +327,37 @@ TEST_CASE("a sphere moved across a plate's edge feels a force that turns continu
   }
   CHECK(largest_jump < 0.1 * face);
   CHECK(force_at(edge + 1.01 * reach).norm() == 0.0);
+}
+
+TEST_CASE(
+    "a sphere set down on a turning base is dragged at mu g and ends rolling at 2/7 of the "
+    "surface speed") {
+  // Coulomb friction accelerates the centre at mu g and spins the sphere at 5 mu g / (2 r)
+  // while it slides, so the slip u - v - w r closes at 7/2 mu g and stops at t = 2 u / (7 mu g),
+  // with v = 2 u / 7 (a sphere on a belt; no rolling resistance). The base turns at 30 rpm and
+  // the sphere sits 0.1 m from the axis: u = 0.314 m/s, and over the 0.03 s of sliding it moves
+  // 2 mm, so the surface velocity under it is u to 1 %.
+  const double mu = 0.3, g = 9.81, r = 0.002, rho0 = 0.1;
+  const test::glass_and_wall m({}, {.restitution = 0.5, .friction = mu});
+  simulation<finite_wall_config> sim(m.mats);
+  const auto base = sim.add_wall(
+      wall::disc{.centre = {0, 0, 0}, .normal = {0, 0, 1}, .radius = 0.2, .spin = wall::rpm(30)},
+      m.steel);
+  CHECK(sim.wall(base).spin == doctest::Approx(3.14159265358979));
+  // Resting at its static overlap under gravity (found by settling without the spin first
+  // would add a run; the overlap is a micrometre and its settling takes 1e-4 s of the 0.03).
+  const particle_id p = sim.add(shape::sphere{r}, m.glass, {rho0, 0, r});
+  sim.gravity({0, 0, -g});
+  sim.time_step(0.1 * sim.rayleigh_time_step());
+  const double u = wall::rpm(30) * rho0, stick = 2 * u / (7 * mu * g);
+  while (sim.time() < 0.5 * stick) sim.step();
+  const double sliding_speed = sim.velocity(p).y();  // the surface moves along +y at (rho0, 0)
+  CHECK(sliding_speed == doctest::Approx(mu * g * sim.time()).epsilon(0.02));
+  while (sim.time() < 1.5 * stick) sim.step();
+  CHECK(sim.velocity(p).norm() == doctest::Approx(2 * u / 7).epsilon(0.02));
+  // Rolling without slip on the surface beneath it.
+  const vec3 contact = sim.position(p) - vec3(0, 0, r);
+  const vec3 slip = sim.velocity(p) + sim.angular_velocity(p).cross(vec3(0, 0, -r)) -
+                    sim.wall(base).velocity_at(contact);
+  CHECK(slip.norm() < 0.02 * u);
 }

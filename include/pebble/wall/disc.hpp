@@ -7,6 +7,7 @@
 #include <pebble/core/error.hpp>
 #include <pebble/core/vec3.hpp>
 #include <pebble/wall/direction.hpp>
+#include <pebble/wall/spin.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -20,6 +21,10 @@ struct disc {
   double radius = 0;             ///< outer radius [m], > 0
   double inner_radius = 0;       ///< the hole of an annulus [m], in [0, radius)
   vec3 velocity = vec3::Zero();  ///< translation velocity [m/s]
+  /// Angular velocity of the surface about its own axis [rad/s] (right-handed about `normal`; see
+  /// wall::rpm): the surface slides while the shape stays where it is, as a turning base or a
+  /// drum does.
+  double spin = 0;
 
   static constexpr std::string_view name = "disc";
 
@@ -28,6 +33,7 @@ struct disc {
     using pebble::detail::concat;
     pebble::detail::require_finite_vector(concat(where, ".centre"), centre);
     pebble::detail::require_finite_vector(concat(where, ".velocity"), velocity);
+    pebble::detail::require_finite(concat(where, ".spin"), spin);
     normal = detail::unit_direction(concat(where, ".normal"), normal);
     pebble::detail::require_positive(concat(where, ".radius"), radius);
     pebble::detail::require_in_range(concat(where, ".inner_radius"), inner_radius, 0.0,
@@ -40,8 +46,11 @@ struct disc {
   double signed_distance(const vec3& x) const noexcept { return nearest(x).distance; }
   /// Unit normal at the nearest point, pointing towards x.
   vec3 normal_at(const vec3& x) const noexcept { return nearest(x).normal; }
-  vec3 velocity_at(const vec3&) const noexcept { return velocity; }
-  vec3 angular_velocity() const noexcept { return vec3::Zero(); }
+  /// Velocity of the surface point at x: the translation plus the spin about the axis.
+  vec3 velocity_at(const vec3& x) const noexcept {
+    return velocity + spin * normal.cross(x - centre);
+  }
+  vec3 angular_velocity() const noexcept { return spin * normal; }
   void advance(double h) noexcept { centre += h * velocity; }
   double displacement(double h) const noexcept { return h * velocity.norm(); }
 

@@ -10,6 +10,7 @@
 #include <pebble/core/vec3.hpp>
 #include <pebble/wall/direction.hpp>
 #include <pebble/wall/side.hpp>
+#include <pebble/wall/spin.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -25,6 +26,10 @@ struct frustum {
   double end_radius = 0;      ///< radius at the second end [m], >= 0, not both zero
   side touched_from = side::inside;
   vec3 velocity = vec3::Zero();  ///< translation velocity [m/s]
+  /// Angular velocity of the surface about its own axis [rad/s] (right-handed about `axis`; see
+  /// wall::rpm): the surface slides while the shape stays where it is, as a turning base or a
+  /// drum does.
+  double spin = 0;
 
   static constexpr std::string_view name = "frustum";
 
@@ -33,6 +38,7 @@ struct frustum {
     using pebble::detail::concat;
     pebble::detail::require_finite_vector(concat(where, ".base"), base);
     pebble::detail::require_finite_vector(concat(where, ".velocity"), velocity);
+    pebble::detail::require_finite(concat(where, ".spin"), spin);
     axis = detail::unit_direction(concat(where, ".axis"), axis);
     pebble::detail::require_positive(concat(where, ".length"), length);
     pebble::detail::require_non_negative(concat(where, ".start_radius"), start_radius);
@@ -47,8 +53,9 @@ struct frustum {
   double signed_distance(const vec3& x) const noexcept { return nearest(x).distance; }
   /// Unit normal at the nearest surface point, pointing towards x's side.
   vec3 normal_at(const vec3& x) const noexcept { return nearest(x).normal; }
-  vec3 velocity_at(const vec3&) const noexcept { return velocity; }
-  vec3 angular_velocity() const noexcept { return vec3::Zero(); }
+  /// Velocity of the surface point at x: the translation plus the spin about the axis.
+  vec3 velocity_at(const vec3& x) const noexcept { return velocity + spin * axis.cross(x - base); }
+  vec3 angular_velocity() const noexcept { return spin * axis; }
   void advance(double h) noexcept { base += h * velocity; }
   double displacement(double h) const noexcept { return h * velocity.norm(); }
 
