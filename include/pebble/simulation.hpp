@@ -32,6 +32,7 @@
 #include <functional>
 #include <iostream>
 #include <string>
+#include <type_traits>
 #include <utility>
 
 namespace pebble {
@@ -356,6 +357,17 @@ class simulation {
     velocity = v;
     state_changed();
   }
+  /// Calls f(wall, id, force) for every wall, kind by kind in the order of Config::walls and
+  /// within a kind in the order added; force as wall_force(id).
+  template <class F>
+  void for_each_wall(F&& f) const {
+    walls_.for_each_set([&](const auto& set) {
+      using kind = typename std::decay_t<decltype(set)>::kind;
+      for (std::uint32_t w = 0; w < set.walls.size(); ++w)
+        f(set.walls[w], wall_id<kind>{w}, set.force[w]);
+    });
+  }
+
   /// Total force the elements exert on a wall in the last load evaluation [N].
   template <class Kind>
   const vec3& wall_force(wall_id<Kind> id) const {

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <string>
 #include <support/scenes.hpp>
+#include <support/vtk_read.hpp>
 #include <vector>
 
 namespace {
@@ -18,24 +19,8 @@ using namespace pebble;
 using ledger_config =
     test::bundle<contact::hertz_mindlin, rolling::none, integrate::velocity_verlet, true>;
 
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-/// The numbers inside <DataArray ... Name="name" ...> ... </DataArray>.
-std::vector<double> data_array(const std::string& xml, const std::string& name) {
-  const std::string open = "Name=\"" + name + "\"";
-  const auto at = xml.find(open);
-  REQUIRE(at != std::string::npos);
-  const auto begin = xml.find('>', at) + 1, end = xml.find("</DataArray>", begin);
-  std::istringstream in(xml.substr(begin, end - begin));
-  std::vector<double> values;
-  for (double v; in >> v;) values.push_back(v);
-  return values;
-}
+using test::data_array;
+using test::slurp;
 
 }  // namespace
 

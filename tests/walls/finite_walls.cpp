@@ -6,9 +6,13 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <string>
 #include <support/bundle.hpp>
 #include <support/errors.hpp>
 #include <support/scenes.hpp>
+#include <support/vtk_read.hpp>
+#include <vector>
 
 namespace {
 
@@ -360,4 +364,76 @@ TEST_CASE(
   const vec3 slip = sim.velocity(p) + sim.angular_velocity(p).cross(vec3(0, 0, -r)) -
                     sim.wall(base).velocity_at(contact);
   CHECK(slip.norm() < 0.02 * u);
+}
+
+TEST_CASE("every wall kind appears in the VTK series, its triangles on its surface") {
+  const auto dir = std::filesystem::temp_directory_path() / "pebble_test_walls_output";
+  std::filesystem::remove_all(dir);
+  const test::glass_and_wall m;
+  simulation<finite_wall_config> sim(m.mats);
+  sim.add(shape::sphere{0.002}, m.glass, {0, 0, 0.05});
+  // Kinds in the order of the bundle's list: cylinder, disc, rectangle, polygon, frustum.
+  const wall::cylinder vessel{.axis = {0, 0, 1}, .radius = 0.03, .length = 0.1};
+  const wall::disc base{.radius = 0.03, .spin = wall::rpm(300)};
+  const wall::rectangle baffle{.centre = {0.01, 0, 0.05},
+                               .direction_u = {1, 0, 1},
+                               .direction_v = {0, 1, 0},
+                               .half_length_u = 0.01,
+                               .half_length_v = 0.005};
+  const wall::polygon gate({{-0.02, -0.02, 0.09}, {0.02, -0.02, 0.09}, {0, 0.02, 0.09}});
+  const wall::frustum hopper{.base = {0, 0, 0.1},
+                             .axis = {0, 0, 1},
+                             .length = 0.05,
+                             .start_radius = 0.01,
+                             .end_radius = 0.03};
+  sim.add_wall(vessel, m.steel);
+  sim.add_wall(base, m.steel);
+  sim.add_wall(baffle, m.steel);
+  sim.add_wall(gate, m.steel);
+  sim.add_wall(hopper, m.steel);
+  sim.time_step(1e-6);
+  io::vtk_writer write(dir / "vessel");
+  sim.update_loads();
+  write(sim);
+
+  const std::string pvd = test::slurp(dir / "vessel.pvd");
+  CHECK(test::contains(pvd, "part=\"1\" file=\"vessel_walls_000000.vtp\""));
+  const std::string xml = test::slurp(dir / "vessel_walls_000000.vtp");
+  const std::vector<double> x = test::data_array(xml, "position");
+  const std::vector<double> connectivity = test::data_array(xml, "connectivity");
+  const std::vector<double> wall_of = test::data_array(xml, "wall");
+  const std::vector<double> velocity = test::data_array(xml, "velocity");
+  const int round = wall::surface_mesh::segments;
+  const std::vector<int> triangles{2 * round, 2 * round, 2, 1, 2 * round};
+  REQUIRE(wall_of.size() == static_cast<std::size_t>(6 * round + 3));
+  REQUIRE(connectivity.size() == 3 * wall_of.size());
+  std::vector<int> count(5, 0);
+  double off_surface = 0, velocity_error = 0;
+  const auto cell = prepared(vessel);
+  const auto turning = prepared(base);
+  const auto plate = prepared_wall(baffle);
+  const auto outline = prepared_wall(gate);
+  const auto cone = prepared_wall(hopper);
+  for (std::size_t t = 0; t < wall_of.size(); ++t) {
+    const int w = static_cast<int>(wall_of[t]);
+    ++count[w];
+    for (int k = 0; k < 3; ++k) {
+      const auto point = static_cast<std::size_t>(connectivity[3 * t + k]);
+      const vec3 p(x[3 * point], x[3 * point + 1], x[3 * point + 2]);
+      const double d = w == 0   ? cell.signed_distance(p)
+                       : w == 1 ? turning.signed_distance(p)
+                       : w == 2 ? plate.signed_distance(p)
+                       : w == 3 ? outline.signed_distance(p)
+                                : cone.signed_distance(p);
+      off_surface = std::max(off_surface, std::abs(d));
+      if (w == 1) {
+        const vec3 v(velocity[3 * point], velocity[3 * point + 1], velocity[3 * point + 2]);
+        velocity_error = std::max(velocity_error, (v - turning.velocity_at(p)).norm());
+      }
+    }
+  }
+  CHECK(count == triangles);
+  CHECK(off_surface < 1e-10);  // the file keeps 10 significant digits
+  CHECK(velocity_error < 1e-9);
+  CHECK(turning.velocity_at({0.03, 0, 0}).y() == doctest::Approx(0.03 * wall::rpm(300)));
 }

@@ -1,10 +1,14 @@
 #pragma once
 // VTK XML PolyData output: one .vtp file per frame (points at the element centres with radius,
-// velocity, angular velocity and force) and a .pvd collection that ParaView opens as a time
-// series. In ParaView, show the points with the "Point Gaussian" representation scaled by radius.
+// velocity, angular velocity and force), with the walls, if any, in a second .vtp per frame
+// (their triangles, each wall's index in the order of simulation::for_each_wall, and the surface
+// velocity at every point), and a .pvd collection that ParaView opens as a time series of two
+// parts. In ParaView, show the points with the "Point Gaussian" representation scaled by radius.
 #include <pebble/core/error.hpp>
 #include <pebble/core/vec3.hpp>
+#include <pebble/wall/surface_mesh.hpp>
 
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -16,8 +20,8 @@ namespace pebble::io {
 
 class vtk_writer {
  public:
-  /// Frames go to <prefix>_NNNNNN.vtp and the collection to <prefix>.pvd; the directory is
-  /// created if needed.
+  /// Frames go to <prefix>_NNNNNN.vtp, the walls to <prefix>_walls_NNNNNN.vtp and the
+  /// collection to <prefix>.pvd; the directory is created if needed.
   explicit vtk_writer(std::filesystem::path prefix) : prefix_(std::move(prefix)) {
     if (prefix_.filename().empty())
       throw invalid_parameter("vtk_writer: prefix '" + prefix_.string() +
@@ -30,8 +34,11 @@ class vtk_writer {
     char suffix[32];
     std::snprintf(suffix, sizeof suffix, "_%06zu.vtp", frames_.size());
     const std::filesystem::path file = prefix_.string() + suffix;
+    const std::filesystem::path walls = prefix_.string() + "_walls" + suffix;
     write_frame(sim, file);
-    frames_.emplace_back(sim.time(), file.filename().string());
+    const bool has_walls = write_walls(sim, walls);
+    frames_.push_back({sim.time(), file.filename().string(),
+                       has_walls ? walls.filename().string() : std::string()});
     write_collection();
   }
 
@@ -84,18 +91,70 @@ class vtk_writer {
     out << "</PointData>\n</Piece>\n</PolyData>\n</VTKFile>\n";
   }
 
+  /// The walls' triangles; false (and no file) when the simulation has no wall.
+  template <class Simulation>
+  static bool write_walls(const Simulation& sim, const std::filesystem::path& file) {
+    const auto& x = sim.bodies().element_positions();
+    wall::display_bounds bounds;
+    if (!x.empty()) bounds.low = bounds.high = x[0];
+    for (const vec3& p : x) {
+      bounds.low = bounds.low.cwiseMin(p);
+      bounds.high = bounds.high.cwiseMax(p);
+    }
+    wall::surface_mesh mesh;
+    std::vector<std::int64_t> wall_of_triangle;
+    std::vector<vec3> surface_velocity;
+    std::int64_t walls = 0;
+    sim.for_each_wall([&](const auto& w, auto, const vec3&) {
+      const std::size_t first_point = mesh.points.size();
+      w.tessellate(mesh, bounds);
+      for (std::size_t k = first_point; k < mesh.points.size(); ++k)
+        surface_velocity.push_back(w.velocity_at(mesh.points[k]));
+      wall_of_triangle.resize(mesh.triangles.size(), walls++);
+    });
+    if (walls == 0) return false;
+    std::ofstream out(file);
+    if (!out) throw std::runtime_error("vtk_writer: cannot write " + file.string());
+    out.precision(10);
+    out << "<?xml version=\"1.0\"?>\n"
+        << "<VTKFile type=\"PolyData\" version=\"0.1\" byte_order=\"LittleEndian\">\n<PolyData>\n"
+        << "<Piece NumberOfPoints=\"" << mesh.points.size() << "\" NumberOfPolys=\""
+        << mesh.triangles.size() << "\">\n<Points>\n";
+    write_vectors(out, "position", mesh.points);
+    out << "</Points>\n<Polys>\n<DataArray type=\"Int64\" Name=\"connectivity\" "
+           "format=\"ascii\">\n";
+    for (const auto& t : mesh.triangles) out << t[0] << ' ' << t[1] << ' ' << t[2] << '\n';
+    out << "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
+    for (std::size_t k = 0; k < mesh.triangles.size(); ++k) out << 3 * (k + 1) << '\n';
+    out << "</DataArray>\n</Polys>\n<CellData Scalars=\"wall\">\n"
+        << "<DataArray type=\"Int64\" Name=\"wall\" format=\"ascii\">\n";
+    for (std::int64_t w : wall_of_triangle) out << w << '\n';
+    out << "</DataArray>\n</CellData>\n<PointData Vectors=\"velocity\">\n";
+    write_vectors(out, "velocity", surface_velocity);
+    out << "</PointData>\n</Piece>\n</PolyData>\n</VTKFile>\n";
+    return true;
+  }
+
   void write_collection() const {
     std::ofstream out(collection());
     if (!out) throw std::runtime_error("vtk_writer: cannot write " + collection().string());
     out.precision(12);
     out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n<Collection>\n";
-    for (const auto& [t, name] : frames_)
-      out << "<DataSet timestep=\"" << t << "\" part=\"0\" file=\"" << name << "\"/>\n";
+    for (const frame& f : frames_) {
+      out << "<DataSet timestep=\"" << f.time << "\" part=\"0\" file=\"" << f.particles << "\"/>\n";
+      if (!f.walls.empty())
+        out << "<DataSet timestep=\"" << f.time << "\" part=\"1\" file=\"" << f.walls << "\"/>\n";
+    }
     out << "</Collection>\n</VTKFile>\n";
   }
 
+  struct frame {
+    double time;
+    std::string particles, walls;  ///< file names; walls empty when there are none
+  };
+
   std::filesystem::path prefix_;
-  std::vector<std::pair<double, std::string>> frames_;
+  std::vector<frame> frames_;
 };
 
 }  // namespace pebble::io

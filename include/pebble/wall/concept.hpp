@@ -2,6 +2,7 @@
 // What a wall kind must provide: distance, normal and velocity at a point, and its prescribed
 // motion. check_wall<T>() names each missing member.
 #include <pebble/core/vec3.hpp>
+#include <pebble/wall/surface_mesh.hpp>
 
 #include <concepts>
 #include <string_view>
@@ -29,7 +30,12 @@ concept HasMotion = requires(T w, const T cw, const vec3& x, double h) {
 };
 
 template <class T>
-concept Wall = std::copyable<T> && HasGeometry<T> && HasMotion<T> &&
+concept Drawable = requires(const T w, surface_mesh& mesh, const display_bounds& bounds) {
+  w.tessellate(mesh, bounds);
+};
+
+template <class T>
+concept Wall = std::copyable<T> && HasGeometry<T> && HasMotion<T> && Drawable<T> &&
     requires(T w, std::string_view where) {
   { T::name } -> std::convertible_to<std::string_view>;
   w.prepare(where);
@@ -43,6 +49,9 @@ constexpr bool check_wall() {
   static_assert(HasMotion<T>,
                 "a wall kind needs velocity_at(x), angular_velocity(), advance(h) and "
                 "displacement(h), noexcept");
+  static_assert(Drawable<T>,
+                "a wall kind needs tessellate(surface_mesh&, const display_bounds&) const, the "
+                "triangles that show it in the output");
   static_assert(
       requires {
         { T::name } -> std::convertible_to<std::string_view>;

@@ -11,6 +11,7 @@
 #include <pebble/wall/direction.hpp>
 #include <pebble/wall/side.hpp>
 #include <pebble/wall/spin.hpp>
+#include <pebble/wall/surface_mesh.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -53,6 +54,12 @@ struct cylinder {
   vec3 angular_velocity() const noexcept { return spin * axis; }
   void advance(double h) noexcept { base += h * velocity; }
   double displacement(double h) const noexcept { return h * velocity.norm(); }
+
+  /// The lateral surface, for output.
+  void tessellate(surface_mesh& mesh, const display_bounds&) const {
+    mesh.add_band(axis, detail::any_perpendicular(axis), base, radius, base + length * axis,
+                  radius);
+  }
 
   struct surface_point {
     double distance;

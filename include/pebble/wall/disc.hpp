@@ -8,6 +8,7 @@
 #include <pebble/core/vec3.hpp>
 #include <pebble/wall/direction.hpp>
 #include <pebble/wall/spin.hpp>
+#include <pebble/wall/surface_mesh.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -53,6 +54,11 @@ struct disc {
   vec3 angular_velocity() const noexcept { return spin * normal; }
   void advance(double h) noexcept { centre += h * velocity; }
   double displacement(double h) const noexcept { return h * velocity.norm(); }
+
+  /// The face (an annulus: the band between its rims), for output.
+  void tessellate(surface_mesh& mesh, const display_bounds&) const {
+    mesh.add_band(normal, detail::any_perpendicular(normal), centre, inner_radius, centre, radius);
+  }
 
   struct surface_point {
     double distance;

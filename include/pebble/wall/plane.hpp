@@ -4,6 +4,7 @@
 #include <pebble/core/error.hpp>
 #include <pebble/core/vec3.hpp>
 #include <pebble/wall/direction.hpp>
+#include <pebble/wall/surface_mesh.hpp>
 
 #include <string_view>
 
@@ -32,6 +33,15 @@ struct plane {
   void advance(double h) noexcept { point += h * velocity; }
   /// Largest displacement of any wall point over a time h, for the neighbour-list skin.
   double displacement(double h) const noexcept { return h * velocity.norm(); }
+  /// The part of the plane across the elements' box (grown by half its size each way), for
+  /// output: a square centred where the box's centre projects onto the plane.
+  void tessellate(surface_mesh& mesh, const display_bounds& bounds) const {
+    const vec3 middle = 0.5 * (bounds.low + bounds.high);
+    const double half = (bounds.high - bounds.low).norm() + 1e-3;  // a point-sized box shows too
+    const vec3 centre = middle - (middle - point).dot(normal) * normal;
+    const vec3 u = half * detail::any_perpendicular(normal), v = normal.cross(u);
+    mesh.add_convex({centre - u - v, centre + u - v, centre + u + v, centre - u + v});
+  }
 };
 
 }  // namespace pebble::wall

@@ -7,6 +7,7 @@
 #include <pebble/core/error.hpp>
 #include <pebble/core/vec3.hpp>
 #include <pebble/wall/direction.hpp>
+#include <pebble/wall/surface_mesh.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -80,6 +81,9 @@ struct polygon {
   double displacement(double h) const noexcept { return h * velocity.norm(); }
   /// The plate's unit normal (the outline runs counter-clockwise about it); set by prepare.
   const vec3& normal() const noexcept { return normal_; }
+
+  /// The plate, for output.
+  void tessellate(surface_mesh& mesh, const display_bounds&) const { mesh.add_convex(vertices); }
 
   struct surface_point {
     double distance;

@@ -8,6 +8,7 @@
 #include <pebble/core/error.hpp>
 #include <pebble/core/vec3.hpp>
 #include <pebble/wall/direction.hpp>
+#include <pebble/wall/surface_mesh.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -51,6 +52,12 @@ struct rectangle {
   double displacement(double h) const noexcept { return h * velocity.norm(); }
   /// The plate's unit normal, direction_u x direction_v.
   vec3 normal() const noexcept { return direction_u.cross(direction_v); }
+
+  /// The plate, for output.
+  void tessellate(surface_mesh& mesh, const display_bounds&) const {
+    const vec3 u = half_length_u * direction_u, v = half_length_v * direction_v;
+    mesh.add_convex({centre - u - v, centre + u - v, centre + u + v, centre - u + v});
+  }
 
   struct surface_point {
     double distance;
