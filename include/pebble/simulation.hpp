@@ -137,7 +137,7 @@ class simulation {
           er[e], wall, set.walls.size());
     set.walls.push_back(wall);
     set.material.push_back(mat.index);
-    set.force.push_back(vec3::Zero());
+    set.load.emplace_back();
     set.candidates.emplace_back();
     checks_.wall_uses(mat);
     scene_changed();
@@ -364,14 +364,22 @@ class simulation {
     walls_.for_each_set([&](const auto& set) {
       using kind = typename std::decay_t<decltype(set)>::kind;
       for (std::uint32_t w = 0; w < set.walls.size(); ++w)
-        f(set.walls[w], wall_id<kind>{w}, set.force[w]);
+        f(set.walls[w], wall_id<kind>{w}, set.load[w].force);
     });
   }
 
   /// Total force the elements exert on a wall in the last load evaluation [N].
   template <class Kind>
   const vec3& wall_force(wall_id<Kind> id) const {
-    return walls_.template get<Kind>().force.at(id.index);
+    return walls_.template get<Kind>().load.at(id.index).force;
+  }
+  /// Torque of the elements' contact forces on a wall about the point `about`, in the last load
+  /// evaluation [N m]: the sum over its contacts of (x_c - about) x F, x_c the contact point (a
+  /// turning base's drive torque is minus its component along the axis).
+  template <class Kind>
+  vec3 wall_torque(wall_id<Kind> id, const vec3& about) const {
+    const detail::wall_load& l = walls_.template get<Kind>().load.at(id.index);
+    return l.torque - about.cross(l.force);
   }
 
   /// The work of each load mechanism since the ledger started (the first step after the scene
@@ -540,11 +548,11 @@ class simulation {
   }
 
   /// Splits the bodies between the threads (simulation/work_split.hpp) and gives each thread its
-  /// own wall forces. Runs after every list build, every work_split::evaluations_per_split
+  /// own wall loads. Runs after every list build, every work_split::evaluations_per_split
   /// evaluations and on a change of thread count.
   void share_work() {
     work_.split(bodies_, neighbors_.pairs(), bodies_.force.data(), bodies_.torque.data());
-    walls_.share_forces(threads());
+    walls_.share_loads(threads());
   }
 
   /// When the loads spilled between threads are added: at once, or by the next body pass of the
@@ -563,7 +571,7 @@ class simulation {
                                             pairs_, ledger_);
     });
     if (gathering == spill_gathering::now) gather_pending_spills();
-    walls_.gather_forces(threads());
+    walls_.gather_loads(threads());
     pending_.loads = false;
     // One thread visits all pairs before the walls; reporting the first pair violation in
     // thread order before any wall one names the contact a single thread would.

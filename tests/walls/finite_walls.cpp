@@ -437,3 +437,44 @@ TEST_CASE("every wall kind appears in the VTK series, its triangles on its surfa
   CHECK(velocity_error < 1e-9);
   CHECK(turning.velocity_at({0.03, 0, 0}).y() == doctest::Approx(0.03 * wall::rpm(300)));
 }
+
+TEST_CASE("a wall's load: the force and the torque about any point of the contacts on it") {
+  // Two spheres resting on a disc under gravity at (a, 0) and (0, b): the disc carries their
+  // weights, F = -(m1 + m2) g z, and about its centre the torque sum of x_c x F_c, with x_c at
+  // the contact points; about another point p, T_p = T_centre - (p - centre) x F. A sphere on a
+  // turning base is dragged by friction: the base feels the reaction, and its torque along the
+  // axis opposes the spin (what the drive must supply).
+  const test::glass_and_wall m({}, {.restitution = 0.3, .friction = 0.5});
+  simulation<finite_wall_config> sim(m.mats);
+  const double r = 0.002, g = 9.81, a = 0.01, b = 0.015;
+  const vec3 centre(0.1, 0.2, 0);
+  const auto base = sim.add_wall(wall::disc{.centre = centre, .radius = 0.05}, m.steel);
+  const particle_id one = sim.add(shape::sphere{r}, m.glass, centre + vec3(a, 0, r));
+  const particle_id two = sim.add(shape::sphere{1.5 * r}, m.glass, centre + vec3(0, b, 1.5 * r));
+  sim.gravity({0, 0, -g});
+  sim.time_step(0.1 * sim.rayleigh_time_step());
+  sim.run(0.02);  // settled: the normal damping has taken the bounce out
+  const double w1 = sim.mass(one) * g, w2 = sim.mass(two) * g;
+  CHECK(sim.wall_force(base).z() == doctest::Approx(-(w1 + w2)).epsilon(1e-6));
+  const vec3 about_centre = sim.wall_torque(base, centre);
+  // (a, 0, 0) x (0, 0, -w1) = (0, a w1, 0); (0, b, 0) x (0, 0, -w2) = (-b w2, 0, 0).
+  CHECK(about_centre.x() == doctest::Approx(-b * w2).epsilon(1e-6));
+  CHECK(about_centre.y() == doctest::Approx(a * w1).epsilon(1e-6));
+  CHECK(std::abs(about_centre.z()) < 1e-9 * a * w1);
+  const vec3 p(-0.3, 0.4, 0.7);
+  CHECK(same(sim.wall_torque(base, p), about_centre - (p - centre).cross(sim.wall_force(base)),
+             1e-9 * a * w1));
+
+  SUBCASE("a turning base feels the drag it gives") {
+    simulation<finite_wall_config> turning(m.mats);
+    const auto spun = turning.add_wall(
+        wall::disc{.centre = centre, .radius = 0.05, .spin = wall::rpm(60)}, m.steel);
+    turning.add(shape::sphere{r}, m.glass, centre + vec3(a, 0, r));
+    turning.gravity({0, 0, -g});
+    turning.time_step(0.1 * turning.rayleigh_time_step());
+    turning.run(0.002);  // sliding: friction mu m g along +y on the sphere, -y on the base
+    const vec3 drag = turning.wall_force(spun);
+    CHECK(drag.y() == doctest::Approx(-0.5 * w1).epsilon(0.02));
+    CHECK(turning.wall_torque(spun, centre).z() == doctest::Approx(-a * 0.5 * w1).epsilon(0.03));
+  }
+}

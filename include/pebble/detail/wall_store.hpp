@@ -22,13 +22,25 @@ struct wall_id {
 
 namespace detail {
 
+/// The load the elements exert on a wall: the force, and its torque about the origin of
+/// coordinates (the torque about any point p is torque - p x force).
+struct wall_load {
+  vec3 force = vec3::Zero(), torque = vec3::Zero();
+
+  wall_load& operator+=(const wall_load& other) noexcept {
+    force += other.force;
+    torque += other.torque;
+    return *this;
+  }
+};
+
 template <class Kind, class History>
 struct wall_set {
   using kind = Kind;
   std::vector<Kind> walls;
   std::vector<std::uint32_t> material;
-  std::vector<vec3> force;         ///< total force the elements exert on each wall
-  std::vector<vec3> thread_force;  ///< each thread's part of it: thread t, wall w at t * walls + w
+  std::vector<wall_load> load;         ///< what the elements exert on each wall
+  std::vector<wall_load> thread_load;  ///< each thread's part: thread t, wall w at t * walls + w
   std::vector<neighbor::wall_list<History>> candidates;
 };
 
@@ -63,19 +75,19 @@ struct wall_store<History, walls<Kinds...>> {
     return fastest;
   }
 
-  /// Gives each of `threads` threads its own zeroed force per wall.
-  void share_forces(unsigned threads) {
+  /// Gives each of `threads` threads its own zeroed load per wall.
+  void share_loads(unsigned threads) {
     for_each_set(
-        [&](auto& set) { set.thread_force.assign(threads * set.walls.size(), vec3::Zero()); });
+        [&](auto& set) { set.thread_load.assign(threads * set.walls.size(), wall_load{}); });
   }
 
-  /// Each wall's force: the sum of the threads' parts, in thread order.
-  void gather_forces(unsigned threads) noexcept {
+  /// Each wall's load: the sum of the threads' parts, in thread order.
+  void gather_loads(unsigned threads) noexcept {
     for_each_set([&](auto& set) {
       const std::size_t walls = set.walls.size();
       for (std::size_t w = 0; w < walls; ++w) {
-        set.force[w] = set.thread_force[w];
-        for (unsigned t = 1; t < threads; ++t) set.force[w] += set.thread_force[t * walls + w];
+        set.load[w] = set.thread_load[w];
+        for (unsigned t = 1; t < threads; ++t) set.load[w] += set.thread_load[t * walls + w];
       }
     });
   }

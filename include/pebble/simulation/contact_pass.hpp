@@ -285,7 +285,7 @@ class contact_pass {
                                  Ledger& ledger) const {
     for (std::size_t w = 0; w < set.walls.size(); ++w) {
       auto& candidates = set.candidates[w];
-      vec3 wall_force = vec3::Zero();
+      wall_load on_wall;
       walk_wall(
           bodies, set.walls[w], candidates, candidates.within(elements), &violation,
           [&](std::uint32_t k) {
@@ -298,13 +298,14 @@ class contact_pass {
             out.force[b] += loads.force_on_i;
             out.torque[b] += where.arm.cross(loads.force_on_i);
             if constexpr (Rolling::active) out.torque[b] += loads.rolling.on_i;
-            wall_force -= loads.force_on_i;
+            on_wall.force -= loads.force_on_i;
+            on_wall.torque -= where.point.cross(loads.force_on_i);
             if constexpr (Ledger::enabled)
               ledger.record(lane, {b, contact_record::wall, where.point, frame.normal,
                                    where.wall_velocity, loads.law.normal, loads.law.normal_elastic,
                                    loads.law.tangential, loads.rolling.on_i, loads.rolling.on_j});
           });
-      set.thread_force[lane * set.walls.size() + w] = wall_force;
+      set.thread_load[lane * set.walls.size() + w] = on_wall;
     }
   }
 
