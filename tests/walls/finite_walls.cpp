@@ -50,6 +50,9 @@ struct finite_wall_config : cylinder_config {
   using walls =
       pebble::walls<wall::cylinder, wall::disc, wall::rectangle, wall::polygon, wall::frustum>;
 };
+struct ledger_config : finite_wall_config {
+  static constexpr bool energy_ledger = true;
+};
 
 }  // namespace
 
@@ -477,4 +480,36 @@ TEST_CASE("a wall's load: the force and the torque about any point of the contac
     CHECK(drag.y() == doctest::Approx(-0.5 * w1).epsilon(0.02));
     CHECK(turning.wall_torque(spun, centre).z() == doctest::Approx(-a * 0.5 * w1).epsilon(0.03));
   }
+}
+
+TEST_CASE("the energy ledger books the work of a turning base and balances") {
+  // A sphere set down on a base turning at 60 rpm is dragged up to rolling: the base does work
+  // on it, (-F_wall) . u at the contact point, which the ledger must book as wall work while the
+  // total still balances the kinetic energy to round-off.
+  const test::glass_and_wall m({}, {.restitution = 0.3, .friction = 0.5});
+  simulation<ledger_config> sim(m.mats);
+  const double r = 0.002, a = 0.05;
+  const auto base = sim.add_wall(wall::disc{.radius = 0.1, .spin = wall::rpm(60)}, m.steel);
+  const particle_id p = sim.add(shape::sphere{r}, m.glass, {a, 0, r});
+  sim.gravity({0, 0, -9.81});
+  sim.time_step(0.1 * sim.rayleigh_time_step());
+  double work = 0, previous_power = 0;
+  const auto power = [&] {
+    const vec3 contact = sim.position(p) - vec3(0, 0, r);
+    return (-sim.wall_force(base)).dot(sim.wall(base).velocity_at(contact));
+  };
+  sim.update_loads();
+  previous_power = power();
+  while (sim.time() < 0.03) {  // past the end of sliding, 2 u / (7 mu g) = 0.018 s
+    sim.step();
+    const double now = power();
+    work += 0.5 * sim.time_step() * (previous_power + now);
+    previous_power = now;
+  }
+  const energy_ledger& l = sim.ledger();
+  const observables o = observe(sim);
+  REQUIRE(work > 0);
+  CHECK(l.wall_work == doctest::Approx(work).epsilon(0.01));
+  CHECK(std::abs(o.kinetic_translational + o.kinetic_rotational -
+                 sim.ledger_initial_kinetic_energy() - l.total_work()) <= 1e-12 * l.wall_work);
 }

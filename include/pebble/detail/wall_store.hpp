@@ -3,6 +3,7 @@
 // tuple: no bytes and, because every loop is a fold over the kinds, no code.
 #include <pebble/config.hpp>
 #include <pebble/core/vec3.hpp>
+#include <pebble/detail/wall_load.hpp>
 #include <pebble/neighbor/wall_list.hpp>
 
 #include <algorithm>
@@ -21,18 +22,6 @@ struct wall_id {
 };
 
 namespace detail {
-
-/// The load the elements exert on a wall: the force, and its torque about the origin of
-/// coordinates (the torque about any point p is torque - p x force).
-struct wall_load {
-  vec3 force = vec3::Zero(), torque = vec3::Zero();
-
-  wall_load& operator+=(const wall_load& other) noexcept {
-    force += other.force;
-    torque += other.torque;
-    return *this;
-  }
-};
 
 template <class Kind, class History>
 struct wall_set {

@@ -10,6 +10,7 @@
 #include <pebble/core/inline.hpp>
 #include <pebble/core/pair_table.hpp>
 #include <pebble/detail/contact_kernel.hpp>
+#include <pebble/detail/wall_load.hpp>
 #include <pebble/observe/energy_ledger.hpp>
 #include <pebble/simulation/contact_levers.hpp>
 #include <pebble/simulation/work_split.hpp>

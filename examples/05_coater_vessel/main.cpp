@@ -1,0 +1,165 @@
+// The vessel of a rotary batch seed coater (the SATEC ML2000 of the seed-coater study in
+// docs/walls.md): a stationary cylinder 0.3 m across and 0.21 m high, a base turning at 300 rpm
+// and two vertical baffles at 45 deg to the radius, 15 mm from the wall. Corn seeds as spheres of
+// 7.5 mm +- 3 % (uniform), with the paper's Table 1 and 2 properties (shear modulus already
+// reduced a hundredfold there) and constant-torque rolling resistance (Zhou et al.'s model, as
+// the paper uses) of 0.1 between seeds and 0.01 against steel. The program reports the base's
+// drive torque and the seeds' mean tangential speed, writes them as CSV and the vessel with the
+// seeds as a ParaView series, and fails (exit code 1) if a seed has left the vessel.
+//
+//   example_05_coater_vessel [--particles N] [--time seconds] [--out directory]
+//
+// The baffles' length (80 mm) and height above the base (5 mm to 145 mm) are not given by the
+// paper; they are chosen here.
+#include <pebble/pebble.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <string>
+
+namespace {
+
+struct coater : pebble::defaults {
+  using contact = pebble::contact::hertz_mindlin;
+  using rolling = pebble::rolling::constant_torque;
+  using walls = pebble::walls<pebble::wall::cylinder, pebble::wall::disc, pebble::wall::rectangle>;
+};
+
+struct options {
+  int particles = 1500;
+  double time = 1.0;
+  std::filesystem::path out = "out/05_coater_vessel";
+};
+
+options parse(int argc, char** argv) {
+  options o;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string key = argv[i];
+    if (key == "--particles")
+      o.particles = std::atoi(argv[i + 1]);
+    else if (key == "--time")
+      o.time = std::atof(argv[i + 1]);
+    else if (key == "--out")
+      o.out = argv[i + 1];
+    else {
+      std::fprintf(stderr, "unknown option %s\n", key.c_str());
+      std::exit(2);
+    }
+  }
+  return o;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using pebble::vec3;
+  const options opt = parse(argc, argv);
+  std::filesystem::create_directories(opt.out);
+
+  pebble::materials mats;
+  const auto seed = mats.add({.density = 1163, .shear_modulus = 1e7, .poisson_ratio = 0.25});
+  const auto steel = mats.add({.density = 7800, .shear_modulus = 7e10, .poisson_ratio = 0.3});
+  mats.pair(seed, seed, {.restitution = 0.6, .friction = 0.3, .rolling_friction = 0.1});
+  mats.pair(seed, steel, {.restitution = 0.69, .friction = 0.3, .rolling_friction = 0.01});
+
+  const double radius = 0.15, height = 0.21, clearance = 0.015, d = 0.0075;
+  pebble::simulation<coater> sim{mats};
+  sim.gravity({0, 0, -9.81});
+  sim.add_wall(pebble::wall::cylinder{.axis = {0, 0, 1}, .radius = radius, .length = height},
+               steel);
+  const auto base =
+      sim.add_wall(pebble::wall::disc{.radius = radius, .spin = pebble::wall::rpm(300)}, steel);
+  // Each baffle runs inwards from 15 mm off the wall at 45 deg to the radius, its inner end
+  // trailing the base's rotation: seeds carried round by the base meet its face and are turned
+  // along it towards the wall (a choice; the paper gives the angle and the clearance only).
+  const double baffle_length = 0.08, bottom = 0.005, top = 0.145;
+  for (int k = 0; k < 2; ++k) {
+    const double azimuth = M_PI * k;
+    const vec3 radial(std::cos(azimuth), std::sin(azimuth), 0);
+    const vec3 ahead(-radial.y(), radial.x(), 0);  // the base turns this way at the baffle
+    const vec3 along = (-radial - ahead).normalized();
+    const vec3 outer = (radius - clearance) * radial;
+    sim.add_wall(pebble::wall::rectangle{.centre = outer + 0.5 * baffle_length * along +
+                                                   vec3(0, 0, 0.5 * (bottom + top)),
+                                         .direction_u = along,
+                                         .direction_v = {0, 0, 1},
+                                         .half_length_u = 0.5 * baffle_length,
+                                         .half_length_v = 0.5 * (top - bottom)},
+                 steel);
+  }
+
+  // Seeds on a jittered lattice above the base, clear of the wall and the baffles.
+  std::mt19937 rng(2024);
+  std::uniform_real_distribution<double> size(0.97, 1.03), jitter(-0.05 * d, 0.05 * d);
+  const double spacing = 1.15 * d;
+  const int across = static_cast<int>(2 * (radius - d) / spacing);
+  for (int layer = 0; static_cast<int>(sim.size()) < opt.particles; ++layer) {
+    const double z = (layer + 0.7) * spacing;
+    if (z > height - d) {
+      std::fprintf(stderr, "only %zu of %d seeds fit below the rim\n", sim.size(), opt.particles);
+      return 2;
+    }
+    for (int i = 0; i < across && static_cast<int>(sim.size()) < opt.particles; ++i)
+      for (int j = 0; j < across && static_cast<int>(sim.size()) < opt.particles; ++j) {
+        const vec3 x(-radius + d + (i + 0.5) * spacing + jitter(rng),
+                     -radius + d + (j + 0.5) * spacing + jitter(rng), z);
+        bool clear = std::hypot(x.x(), x.y()) < radius - d;
+        sim.for_each_wall([&](const auto& w, auto, const vec3&) {
+          clear = clear && w.signed_distance(x) > 0.6 * d;
+        });
+        if (clear) sim.add(pebble::shape::sphere{0.5 * d * size(rng)}, seed, x);
+      }
+  }
+  sim.time_step(0.2 * sim.rayleigh_time_step());
+  sim.skin(0.1 * d);
+
+  std::ofstream csv(opt.out / "drive.csv");
+  csv << "time_s,drive_torque_Nm,mean_tangential_speed_m_s\n";
+  double torque_sum = 0, speed_sum = 0;
+  int samples = 0;
+  const auto record = [&](const auto& s) {
+    // The base's drive supplies minus the seeds' torque on it about the axis.
+    const double drive = -s.wall_torque(base, vec3::Zero()).z();
+    double tangential = 0;
+    for (const pebble::particle_id p : s.particles()) {
+      const vec3& x = s.position(p);
+      const double rho = std::hypot(x.x(), x.y());
+      if (rho > 0) tangential += (x.x() * s.velocity(p).y() - x.y() * s.velocity(p).x()) / rho;
+    }
+    tangential /= static_cast<double>(s.size());
+    csv << s.time() << ',' << drive << ',' << tangential << '\n';
+    if (s.time() >= 0.5 * opt.time) {
+      torque_sum += drive;
+      speed_sum += tangential;
+      ++samples;
+    }
+  };
+  const auto start = std::chrono::steady_clock::now();
+  sim.run(opt.time, pebble::every(0.005, record),
+          pebble::every(0.05, pebble::io::vtk_writer{opt.out / "vessel"}));
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  int escaped = 0;
+  for (const pebble::particle_id p : sim.particles()) {
+    const vec3& x = sim.position(p);
+    escaped += std::hypot(x.x(), x.y()) > radius || x.z() < 0;
+  }
+  std::printf("pebble example 05: %zu corn seeds in a coater vessel, base at 300 rpm, %.2f s\n",
+              sim.size(), sim.time());
+  std::printf("  drive torque (second half, mean)   %.4f N m\n", torque_sum / samples);
+  std::printf("  mean tangential speed              %.3f m/s (base rim %.2f m/s)\n",
+              speed_sum / samples, pebble::wall::rpm(300) * radius);
+  std::printf("  seeds outside the vessel           %d\n", escaped);
+  std::printf("  wall time %.2f s, %.3g particle-steps/s, %llu steps\n", seconds,
+              static_cast<double>(sim.size()) * static_cast<double>(sim.steps()) / seconds,
+              static_cast<unsigned long long>(sim.steps()));
+  std::printf("  wrote %s/vessel.pvd (ParaView: seeds and walls), drive.csv\n",
+              opt.out.string().c_str());
+  return escaped == 0 ? 0 : 1;
+}
