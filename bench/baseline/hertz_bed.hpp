@@ -59,7 +59,7 @@ class hertz_baseline {
       inv_i_.push_back(1 / (0.4 * m * ri * ri));
       r_max_ = std::max(r_max_, ri);
     }
-    for (const plane& p : walls) walls_.push_back({p, {}, {}, {}});
+    for (const plane& p : walls) walls_.push_back({p, {}, {}, {}, vec3::Zero(), vec3::Zero()});
     rebuild();
     forces(0);  // the loads of the start, springs untouched
   }
@@ -93,6 +93,9 @@ class hertz_baseline {
   const std::vector<vec3>& velocities() const { return v_; }
   const std::vector<vec3>& angular_velocities() const { return w_; }
   std::size_t touching() const { return touching_; }
+  /// The force on wall k, and its torque about the origin, from the last evaluation.
+  const vec3& wall_force(std::size_t k) const { return walls_[k].force; }
+  const vec3& wall_torque(std::size_t k) const { return walls_[k].torque; }
 
  private:
   struct wall_list {
@@ -100,6 +103,7 @@ class hertz_baseline {
     std::vector<std::uint32_t> element;
     std::vector<vec3> spring;
     std::vector<std::uint32_t> old_element;
+    vec3 force = vec3::Zero(), torque = vec3::Zero();  ///< on the wall; torque about the origin
   };
 
   static pair_constants with_root(pair_constants c) {
@@ -183,6 +187,8 @@ class hertz_baseline {
       t_[i] += ti;
     }
     for (wall_list& wl : walls_) {
+      wl.force.setZero();
+      wl.torque.setZero();
       for (std::size_t k = 0; k < wl.element.size(); ++k) {
         const std::uint32_t e = wl.element[k];
         const double overlap = r_[e] - (x_[e] - wl.p.point).dot(wl.p.normal);
@@ -198,6 +204,8 @@ class hertz_baseline {
                                          1 / inv_m_[e], pw_, wl.spring[k]);
         f_[e] += force;
         t_[e] += arm.cross(force);
+        wl.force -= force;
+        wl.torque -= (x_[e] + arm).cross(force);
       }
     }
   }

@@ -56,6 +56,12 @@ TEST_CASE("the hand-written Hertz-Mindlin baseline reproduces the composed simul
         first_difference = k;
   }
   REQUIRE(touching_steps > 3000);  // a pour with many contacts, not free fall
-  // Same arithmetic in the same order: the trajectories agree to the last bit at every step.
+  // Same arithmetic in the same order: the trajectories agree to the last bit at every step,
+  // and so do the loads on the walls.
   CHECK(first_difference == -1);
+  for (std::uint32_t k = 0; k < walls.size(); ++k) {
+    CHECK(sim.wall_force(wall_id<wall::plane>{k}) == base.wall_force(k));
+    CHECK(sim.wall_torque(wall_id<wall::plane>{k}, vec3::Zero()) == base.wall_torque(k));
+  }
+  CHECK(base.wall_force(0).z() < 0);  // the floor carries the bed
 }
