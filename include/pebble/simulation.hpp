@@ -139,6 +139,7 @@ class simulation {
     set.material.push_back(mat.index);
     set.load.emplace_back();
     set.candidates.emplace_back();
+    set.enabled.push_back(1);
     checks_.wall_uses(mat);
     scene_changed();
     return {static_cast<std::uint32_t>(set.walls.size() - 1)};
@@ -357,15 +358,47 @@ class simulation {
     velocity = v;
     state_changed();
   }
-  /// Calls f(wall, id, force) for every wall, kind by kind in the order of Config::walls and
-  /// within a kind in the order added; force as wall_force(id).
+  /// Calls f(wall, id, force) for every enabled wall, kind by kind in the order of
+  /// Config::walls and within a kind in the order added; force as wall_force(id).
   template <class F>
   void for_each_wall(F&& f) const {
     walls_.for_each_set([&](const auto& set) {
       using kind = typename std::decay_t<decltype(set)>::kind;
       for (std::uint32_t w = 0; w < set.walls.size(); ++w)
-        f(set.walls[w], wall_id<kind>{w}, set.load[w].force);
+        if (set.enabled[w]) f(set.walls[w], wall_id<kind>{w}, set.load[w].force);
     });
+  }
+
+  /// Disables a wall (a gate that opens) or enables it again, between steps. A disabled wall
+  /// touches nothing: its contacts and their histories are dropped at once, the loads are
+  /// re-evaluated without it, and the lists, the checks of new particles and the output leave
+  /// it out; its motion goes on and its id stays valid. Enabled again, it starts with fresh
+  /// contacts; a particle whose centre would then lie behind it is refused as by add_wall.
+  template <class Kind>
+  void set_wall_enabled(wall_id<Kind> id, bool on) {
+    auto& set = walls_.template get<Kind>();
+    const std::string where = detail::concat("set_wall_enabled: ", Kind::name, " #", id.index);
+    if (id.index >= set.walls.size())
+      throw invalid_parameter(
+          detail::concat(where, " is outside the allowed range [0, ", set.walls.size(), ")"));
+    if (static_cast<bool>(set.enabled[id.index]) == on) return;
+    if (on) {
+      const auto& ex = bodies_.element_positions();
+      const auto& er = bodies_.element_radii();
+      for (std::uint32_t e = 0; e < ex.size(); ++e)
+        detail::scene_checks::not_behind(
+            detail::concat(where, ": particle #", numbering_.particle_at(bodies_.body_of(e))),
+            ex[e], er[e], set.walls[id.index], id.index);
+    } else {
+      set.candidates[id.index].clear();
+      set.load[id.index] = {};
+    }
+    set.enabled[id.index] = on ? 1 : 0;
+    scene_changed();
+  }
+  template <class Kind>
+  bool wall_enabled(wall_id<Kind> id) const {
+    return walls_.template get<Kind>().enabled.at(id.index) != 0;
   }
 
   /// Total force the elements exert on a wall in the last load evaluation [N].

@@ -18,6 +18,17 @@ namespace {
 
 using namespace pebble;
 
+/// doctest::Approx relative to the values compared: its default scale adds 1, which makes it an
+/// absolute tolerance for values far below 1 (forces of millinewtons, speeds of cm/s).
+doctest::Approx relative(double value, double tolerance) {
+  return doctest::Approx(value).epsilon(tolerance).scale(0);
+}
+
+/// A length or a dimensionless value of order 1 in scenes of about 0.1 m, to 1e-12 of that.
+doctest::Approx close_to(double value) {
+  return doctest::Approx(value).epsilon(1e-12).scale(0.1);
+}
+
 bool same(const vec3& a, const vec3& b, double tolerance = 1e-12) {
   return (a - b).norm() <= tolerance;
 }
@@ -73,14 +84,14 @@ TEST_CASE("cylinder geometry: lateral surface from either side, rims beyond the 
     for (const double rho : {0.0, 0.01, 0.049, 0.05, 0.07}) {
       const vec3 x = base + 0.12 * f.axis + rho * f.across;
       CAPTURE(rho);
-      CHECK(inside.signed_distance(x) == doctest::Approx(radius - rho).epsilon(1e-12));
-      CHECK(outside.signed_distance(x) == doctest::Approx(rho - radius).epsilon(1e-12));
+      CHECK(inside.signed_distance(x) == close_to(radius - rho));
+      CHECK(outside.signed_distance(x) == close_to(rho - radius));
       if (rho > 0) {
         CHECK(same(inside.normal_at(x), -f.across));
         CHECK(same(outside.normal_at(x), f.across));
       }
       CHECK(std::abs(inside.normal_at(x).dot(f.axis)) < 1e-12);  // on the axis too
-      CHECK(inside.normal_at(x).norm() == doctest::Approx(1.0));
+      CHECK(inside.normal_at(x).norm() == close_to(1.0));
     }
   }
   SUBCASE("beyond an end: the distance to the nearest rim point, normal from it") {
@@ -88,24 +99,23 @@ TEST_CASE("cylinder geometry: lateral surface from either side, rims beyond the 
     const vec3 x = base + (length + beyond) * f.axis + rho * f.third;
     const vec3 rim = base + length * f.axis + radius * f.third;
     const double expected = std::hypot(beyond, radius - rho);
-    CHECK(inside.signed_distance(x) == doctest::Approx(expected).epsilon(1e-12));
+    CHECK(inside.signed_distance(x) == close_to(expected));
     CHECK(same(inside.normal_at(x), (x - rim) / expected));
     const vec3 below = base - beyond * f.axis + 0.06 * f.across;  // outside and below
-    CHECK(outside.signed_distance(below) ==
-          doctest::Approx(std::hypot(beyond, 0.06 - radius)).epsilon(1e-12));
+    CHECK(outside.signed_distance(below) == close_to(std::hypot(beyond, 0.06 - radius)));
   }
   SUBCASE("continuous across the end planes") {
     for (const double rho : {0.02, 0.045}) {
       const vec3 in = base + (length - 1e-12) * f.axis + rho * f.across;
       const vec3 out = base + (length + 1e-12) * f.axis + rho * f.across;
-      CHECK(inside.signed_distance(out) - inside.signed_distance(in) == doctest::Approx(0.0));
+      CHECK(inside.signed_distance(out) - inside.signed_distance(in) == close_to(0.0));
     }
   }
   SUBCASE("a translating cylinder carries its surface velocity and moves its base") {
     auto moving = inside;
     moving.velocity = {0, 0, 0.2};
     CHECK(same(moving.velocity_at(base), {0, 0, 0.2}));
-    CHECK(moving.displacement(0.5) == doctest::Approx(0.1));
+    CHECK(moving.displacement(0.5) == close_to(0.1));
     moving.advance(0.5);
     CHECK(same(moving.base, base + vec3(0, 0, 0.1)));
   }
@@ -120,24 +130,21 @@ TEST_CASE("disc geometry: both faces, the outer and the inner rim") {
   SUBCASE("over the face, on either side") {
     const vec3 above = centre + 0.004 * f.axis + 0.03 * f.across;
     const vec3 beneath = centre - 0.004 * f.axis + 0.03 * f.across;
-    CHECK(annulus.signed_distance(above) == doctest::Approx(0.004).epsilon(1e-12));
-    CHECK(annulus.signed_distance(beneath) == doctest::Approx(0.004).epsilon(1e-12));
+    CHECK(annulus.signed_distance(above) == close_to(0.004));
+    CHECK(annulus.signed_distance(beneath) == close_to(0.004));
     CHECK(same(annulus.normal_at(above), f.axis));
     CHECK(same(annulus.normal_at(beneath), -f.axis));
   }
   SUBCASE("beside the outer rim, and over the hole") {
     const vec3 beside = centre + 0.002 * f.axis + 0.053 * f.third;
     const vec3 rim = centre + 0.05 * f.third;
-    CHECK(annulus.signed_distance(beside) ==
-          doctest::Approx(std::hypot(0.002, 0.003)).epsilon(1e-12));
+    CHECK(annulus.signed_distance(beside) == close_to(std::hypot(0.002, 0.003)));
     CHECK(same(annulus.normal_at(beside), (beside - rim).normalized()));
     const vec3 hole = centre - 0.001 * f.axis + 0.006 * f.across;
-    CHECK(annulus.signed_distance(hole) ==
-          doctest::Approx(std::hypot(0.001, 0.004)).epsilon(1e-12));
+    CHECK(annulus.signed_distance(hole) == close_to(std::hypot(0.001, 0.004)));
     CHECK(same(annulus.normal_at(hole), (hole - (centre + 0.01 * f.across)).normalized()));
     // Over the centre of the hole every inner-rim point is as near: the distance is still exact.
-    CHECK(annulus.signed_distance(centre + 0.001 * f.axis) ==
-          doctest::Approx(std::hypot(0.001, 0.01)).epsilon(1e-12));
+    CHECK(annulus.signed_distance(centre + 0.001 * f.axis) == close_to(std::hypot(0.001, 0.01)));
   }
 }
 
@@ -173,7 +180,7 @@ TEST_CASE(
     const particle_id p = sim.add(shape::sphere{r}, m.glass, start, v * f.across);
     sim.time_step(0.02 * sim.rayleigh_time_step());
     while (sim.velocity(p).dot(f.across) > 0 || sim.force(p).norm() > 0) sim.step();
-    CHECK(-sim.velocity(p).dot(f.across) / v == doctest::Approx(0.5).epsilon(2e-3));
+    CHECK(-sim.velocity(p).dot(f.across) / v == relative(0.5, 2e-3));
     CHECK(std::abs(sim.velocity(p).dot(f.axis)) < 1e-9 * v);  // the contact pushed radially
   }
   SUBCASE("annulus face, and past its rim a sphere falls by") {
@@ -183,7 +190,7 @@ TEST_CASE(
     const particle_id miss = sim.add(shape::sphere{r}, m.glass, {0.03, 0, r + 1e-5}, {0, 0, -v});
     sim.time_step(0.02 * sim.rayleigh_time_step());
     while (sim.velocity(hit).z() < 0 || sim.force(hit).norm() > 0) sim.step();
-    CHECK(sim.velocity(hit).z() / v == doctest::Approx(0.5).epsilon(2e-3));
+    CHECK(sim.velocity(hit).z() / v == relative(0.5, 2e-3));
     CHECK(sim.velocity(miss).z() == -v);  // beyond the rim by more than its radius: no contact
   }
 }
@@ -219,9 +226,9 @@ TEST_CASE("rectangle and polygon geometry: faces, edges and corners") {
   };
   for (const probe& p : probes) {
     CAPTURE(p.distance);
-    CHECK(plate.signed_distance(p.x) == doctest::Approx(p.distance).epsilon(1e-12));
+    CHECK(plate.signed_distance(p.x) == close_to(p.distance));
     CHECK(same(plate.normal_at(p.x), p.normal));
-    CHECK(outline.signed_distance(p.x) == doctest::Approx(p.distance).epsilon(1e-12));
+    CHECK(outline.signed_distance(p.x) == close_to(p.distance));
     CHECK(same(outline.normal_at(p.x), p.normal));
   }
   SUBCASE("a triangle: the nearest of its three edges and vertices") {
@@ -229,9 +236,9 @@ TEST_CASE("rectangle and polygon geometry: faces, edges and corners") {
     CHECK(same(triangle.normal(), vec3::UnitZ()));
     // Beside the hypotenuse, in the plane: the distance to the line x + y = 0.1.
     const vec3 x(0.06, 0.06, 0);
-    CHECK(triangle.signed_distance(x) == doctest::Approx(0.02 / std::sqrt(2.0)).epsilon(1e-12));
+    CHECK(triangle.signed_distance(x) == close_to(0.02 / std::sqrt(2.0)));
     CHECK(same(triangle.normal_at(x), vec3(1, 1, 0).normalized()));
-    CHECK(triangle.signed_distance({-0.003, -0.004, 0}) == doctest::Approx(0.005).epsilon(1e-12));
+    CHECK(triangle.signed_distance({-0.003, -0.004, 0}) == close_to(0.005));
   }
 }
 
@@ -246,15 +253,14 @@ TEST_CASE("frustum geometry: along the slanted surface, at the rims, and as a cy
     const double t = 0.04, rho = 0.02;
     const vec3 x = base + t * f.axis + rho * f.third;
     const double surface_radius = r0 + (r1 - r0) * t / length;
-    CHECK(hopper.signed_distance(x) ==
-          doctest::Approx((surface_radius - rho) * length / slant).epsilon(1e-12));
+    CHECK(hopper.signed_distance(x) == close_to((surface_radius - rho) * length / slant));
     const vec3 inward = ((r1 - r0) * f.axis - length * f.third) / slant;
     CHECK(same(hopper.normal_at(x), inward));
     CHECK(hopper.normal_at(x).dot(f.axis) > 0);  // material rests on a hopper's wall
   }
   SUBCASE("beyond the narrow end: the distance to the outlet's rim") {
     const vec3 x = base - 0.003 * f.axis + 0.019 * f.third;
-    CHECK(hopper.signed_distance(x) == doctest::Approx(std::hypot(0.003, 0.001)).epsilon(1e-12));
+    CHECK(hopper.signed_distance(x) == close_to(std::hypot(0.003, 0.001)));
   }
   SUBCASE("equal radii make it the cylinder") {
     const auto straight = prepared_wall(wall::frustum{.base = base,
@@ -271,7 +277,7 @@ TEST_CASE("frustum geometry: along the slanted surface, at the rims, and as a cy
     for (const vec3& x : {vec3(base + 0.05 * f.axis + 0.06 * f.across),
                           vec3(base + 0.105 * f.axis + 0.052 * f.third),
                           vec3(base - 0.01 * f.axis + 0.01 * f.across)}) {
-      CHECK(straight.signed_distance(x) == doctest::Approx(cylinder.signed_distance(x)));
+      CHECK(straight.signed_distance(x) == close_to(cylinder.signed_distance(x)));
       CHECK(same(straight.normal_at(x), cylinder.normal_at(x), 1e-12));
     }
   }
@@ -350,7 +356,7 @@ TEST_CASE(
   const auto base = sim.add_wall(
       wall::disc{.centre = {0, 0, 0}, .normal = {0, 0, 1}, .radius = 0.2, .spin = wall::rpm(30)},
       m.steel);
-  CHECK(sim.wall(base).spin == doctest::Approx(3.14159265358979));
+  CHECK(sim.wall(base).spin == close_to(3.14159265358979));
   // Resting at its static overlap under gravity (found by settling without the spin first
   // would add a run; the overlap is a micrometre and its settling takes 1e-4 s of the 0.03).
   const particle_id p = sim.add(shape::sphere{r}, m.glass, {rho0, 0, r});
@@ -359,9 +365,9 @@ TEST_CASE(
   const double u = wall::rpm(30) * rho0, stick = 2 * u / (7 * mu * g);
   while (sim.time() < 0.5 * stick) sim.step();
   const double sliding_speed = sim.velocity(p).y();  // the surface moves along +y at (rho0, 0)
-  CHECK(sliding_speed == doctest::Approx(mu * g * sim.time()).epsilon(0.02));
+  CHECK(sliding_speed == relative(mu * g * sim.time(), 0.02));
   while (sim.time() < 1.5 * stick) sim.step();
-  CHECK(sim.velocity(p).norm() == doctest::Approx(2 * u / 7).epsilon(0.02));
+  CHECK(sim.velocity(p).norm() == relative(2 * u / 7, 0.02));
   // Rolling without slip on the surface beneath it.
   const vec3 contact = sim.position(p) - vec3(0, 0, r);
   const vec3 slip = sim.velocity(p) + sim.angular_velocity(p).cross(vec3(0, 0, -r)) -
@@ -438,7 +444,7 @@ TEST_CASE("every wall kind appears in the VTK series, its triangles on its surfa
   CHECK(count == triangles);
   CHECK(off_surface < 1e-10);  // the file keeps 10 significant digits
   CHECK(velocity_error < 1e-9);
-  CHECK(turning.velocity_at({0.03, 0, 0}).y() == doctest::Approx(0.03 * wall::rpm(300)));
+  CHECK(turning.velocity_at({0.03, 0, 0}).y() == close_to(0.03 * wall::rpm(300)));
 }
 
 TEST_CASE("a wall's load: the force and the torque about any point of the contacts on it") {
@@ -458,11 +464,11 @@ TEST_CASE("a wall's load: the force and the torque about any point of the contac
   sim.time_step(0.1 * sim.rayleigh_time_step());
   sim.run(0.02);  // settled: the normal damping has taken the bounce out
   const double w1 = sim.mass(one) * g, w2 = sim.mass(two) * g;
-  CHECK(sim.wall_force(base).z() == doctest::Approx(-(w1 + w2)).epsilon(1e-6));
+  CHECK(sim.wall_force(base).z() == relative(-(w1 + w2), 1e-6));
   const vec3 about_centre = sim.wall_torque(base, centre);
   // (a, 0, 0) x (0, 0, -w1) = (0, a w1, 0); (0, b, 0) x (0, 0, -w2) = (-b w2, 0, 0).
-  CHECK(about_centre.x() == doctest::Approx(-b * w2).epsilon(1e-6));
-  CHECK(about_centre.y() == doctest::Approx(a * w1).epsilon(1e-6));
+  CHECK(about_centre.x() == relative(-b * w2, 1e-6));
+  CHECK(about_centre.y() == relative(a * w1, 1e-6));
   CHECK(std::abs(about_centre.z()) < 1e-9 * a * w1);
   const vec3 p(-0.3, 0.4, 0.7);
   CHECK(same(sim.wall_torque(base, p), about_centre - (p - centre).cross(sim.wall_force(base)),
@@ -477,8 +483,8 @@ TEST_CASE("a wall's load: the force and the torque about any point of the contac
     turning.time_step(0.1 * turning.rayleigh_time_step());
     turning.run(0.002);  // sliding: friction mu m g along +y on the sphere, -y on the base
     const vec3 drag = turning.wall_force(spun);
-    CHECK(drag.y() == doctest::Approx(-0.5 * w1).epsilon(0.02));
-    CHECK(turning.wall_torque(spun, centre).z() == doctest::Approx(-a * 0.5 * w1).epsilon(0.03));
+    CHECK(drag.y() == relative(-0.5 * w1, 0.02));
+    CHECK(turning.wall_torque(spun, centre).z() == relative(-a * 0.5 * w1, 0.03));
   }
 }
 
@@ -509,7 +515,55 @@ TEST_CASE("the energy ledger books the work of a turning base and balances") {
   const energy_ledger& l = sim.ledger();
   const observables o = observe(sim);
   REQUIRE(work > 0);
-  CHECK(l.wall_work == doctest::Approx(work).epsilon(0.01));
+  CHECK(l.wall_work == relative(work, 0.01));
   CHECK(std::abs(o.kinetic_translational + o.kinetic_rotational -
                  sim.ledger_initial_kinetic_energy() - l.total_work()) <= 1e-12 * l.wall_work);
+}
+
+TEST_CASE("a gate that opens: disabling a wall drops its contacts, enabling it starts afresh") {
+  const test::glass_and_wall m;
+  simulation<finite_wall_config> sim(m.mats);
+  const double r = 0.002, g = 9.81;
+  const auto gate = sim.add_wall(wall::disc{.centre = {0, 0, 0.05}, .radius = 0.02}, m.steel);
+  const auto floor = sim.add_wall(wall::disc{.centre = {0, 0, 0}, .radius = 0.02}, m.steel);
+  const particle_id p = sim.add(shape::sphere{r}, m.glass, {0, 0, 0.05 + r});
+  sim.gravity({0, 0, -g});
+  sim.time_step(0.1 * sim.rayleigh_time_step());
+  sim.run(0.02);  // settled on the gate
+  REQUIRE(sim.wall_force(gate).z() == relative(-sim.mass(p) * g, 1e-4));
+  REQUIRE(sim.pair_candidates() == 0);
+
+  sim.set_wall_enabled(gate, false);
+  CHECK_FALSE(sim.wall_enabled(gate));
+  sim.update_loads();
+  CHECK(sim.wall_force(gate).norm() == 0.0);
+  CHECK(sim.force(p).norm() == 0.0);  // nothing holds it: it falls freely
+  const double v0 = sim.velocity(p).z(), t0 = sim.time();
+  sim.run(0.01);
+  CHECK(sim.velocity(p).z() == relative(v0 - g * (sim.time() - t0), 1e-9));
+  SUBCASE("enabled again once the sphere has passed, it does not touch it") {
+    sim.run(0.4);  // through the opening, bouncing down to rest on the floor 50 mm below
+    sim.set_wall_enabled(gate, true);
+    sim.update_loads();
+    CHECK(sim.wall_force(gate).norm() == 0.0);
+    CHECK(sim.wall_force(floor).z() == relative(-sim.mass(p) * g, 1e-3));
+  }
+  SUBCASE("a wall id outside the set is refused") {
+    CHECK(test::contains(
+        test::message_of([&] { sim.set_wall_enabled(wall_id<wall::disc>{7}, false); }),
+        "set_wall_enabled: disc #7 is outside the allowed range [0, 2)"));
+  }
+}
+
+TEST_CASE("enabling a one-sided wall with a particle behind it is refused") {
+  const test::glass_and_wall m;
+  simulation<finite_wall_config> sim(m.mats);
+  const auto sleeve =
+      sim.add_wall(wall::cylinder{.axis = {0, 0, 1}, .radius = 0.01, .length = 0.1}, m.steel);
+  sim.set_wall_enabled(sleeve, false);
+  sim.add(shape::sphere{0.002}, m.glass, {0.02, 0, 0.05});  // outside the sleeve: allowed now
+  CHECK(test::contains(test::message_of([&] { sim.set_wall_enabled(sleeve, true); }),
+                       "set_wall_enabled: cylinder #0: particle #0 at (0.02, 0, 0.05) overlaps "
+                       "cylinder wall #0"));
+  CHECK_FALSE(sim.wall_enabled(sleeve));
 }

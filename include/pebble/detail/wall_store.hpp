@@ -31,6 +31,8 @@ struct wall_set {
   std::vector<wall_load> load;         ///< what the elements exert on each wall
   std::vector<wall_load> thread_load;  ///< each thread's part: thread t, wall w at t * walls + w
   std::vector<neighbor::wall_list<History>> candidates;
+  std::vector<std::uint8_t>
+      enabled;  ///< 0: the wall touches nothing (simulation::set_wall_enabled)
 };
 
 template <class History, class WallList>

@@ -46,6 +46,12 @@ class wall_list {
     history_.swap(history);
   }
 
+  /// No candidates and no histories (the wall was disabled).
+  void clear() noexcept {
+    elements_.clear();
+    history_.clear();
+  }
+
   std::size_t size() const noexcept { return elements_.size(); }
   /// The candidates whose elements lie in `elements` (a range of element indices).
   index_range within(index_range elements) const noexcept {

@@ -102,7 +102,8 @@ class neighbor_tracker {
       unsigned wall = 0;
       walls.for_each_set([&](auto& set) {
         for (std::size_t w = 0; w < set.walls.size(); ++w)
-          if (wall++ % threads == t) set.candidates[w].build(set.walls[w], x, r, skin_);
+          if (wall++ % threads == t && set.enabled[w])
+            set.candidates[w].build(set.walls[w], x, r, skin_);
       });
       const index_range part = share_of(static_cast<std::uint32_t>(x.size()), threads, t);
       std::copy(x.begin() + part.first, x.begin() + part.last, reference_.begin() + part.first);

@@ -57,7 +57,8 @@ class scene_checks {
                              const Walls& walls) {
     walls.for_each_set([&](const auto& set) {
       for (std::size_t w = 0; w < set.walls.size(); ++w)
-        for (const auto& [x, r] : elements) not_behind(where, x, r, set.walls[w], w);
+        if (set.enabled[w])
+          for (const auto& [x, r] : elements) not_behind(where, x, r, set.walls[w], w);
     });
   }
 
