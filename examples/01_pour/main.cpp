@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <common/run_options.hpp>
 #include <common/side_view.hpp>
 #include <cstdio>
 #include <cstdlib>
@@ -25,34 +26,11 @@ struct glass_beads : pebble::defaults {
   using walls = pebble::walls<pebble::wall::plane>;
 };
 
-struct options {
-  int particles = 2000;
-  double time = 1.2;
-  std::filesystem::path out = "out/01_pour";
-};
-
-options parse(int argc, char** argv) {
-  options o;
-  for (int i = 1; i + 1 < argc; i += 2) {
-    const std::string key = argv[i];
-    if (key == "--particles")
-      o.particles = std::atoi(argv[i + 1]);
-    else if (key == "--time")
-      o.time = std::atof(argv[i + 1]);
-    else if (key == "--out")
-      o.out = argv[i + 1];
-    else {
-      std::fprintf(stderr, "unknown option %s\n", key.c_str());
-      std::exit(2);
-    }
-  }
-  return o;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
-  const options opt = parse(argc, argv);
+  const examples::run_options opt =
+      examples::parse_run_options(argc, argv, {2000, 1.2, "out/01_pour"});
   std::filesystem::create_directories(opt.out);
 
   // Zhou et al. (2002): d = 10 mm, rho = 2500 kg/m3, G = 8.31e7 Pa, nu = 0.3. Their rolling

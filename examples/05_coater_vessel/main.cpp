@@ -15,6 +15,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <common/run_options.hpp>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -30,35 +31,12 @@ struct coater : pebble::defaults {
   using walls = pebble::walls<pebble::wall::cylinder, pebble::wall::disc, pebble::wall::rectangle>;
 };
 
-struct options {
-  int particles = 1500;
-  double time = 1.0;
-  std::filesystem::path out = "out/05_coater_vessel";
-};
-
-options parse(int argc, char** argv) {
-  options o;
-  for (int i = 1; i + 1 < argc; i += 2) {
-    const std::string key = argv[i];
-    if (key == "--particles")
-      o.particles = std::atoi(argv[i + 1]);
-    else if (key == "--time")
-      o.time = std::atof(argv[i + 1]);
-    else if (key == "--out")
-      o.out = argv[i + 1];
-    else {
-      std::fprintf(stderr, "unknown option %s\n", key.c_str());
-      std::exit(2);
-    }
-  }
-  return o;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
   using pebble::vec3;
-  const options opt = parse(argc, argv);
+  const examples::run_options opt =
+      examples::parse_run_options(argc, argv, {1500, 1.0, "out/05_coater_vessel"});
   std::filesystem::create_directories(opt.out);
 
   pebble::materials mats;

@@ -12,6 +12,7 @@
 #include <pebble/wall/side.hpp>
 #include <pebble/wall/spin.hpp>
 #include <pebble/wall/surface_mesh.hpp>
+#include <pebble/wall/surface_point.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -60,11 +61,6 @@ struct cylinder {
     mesh.add_band(axis, detail::any_perpendicular(axis), base, radius, base + length * axis,
                   radius);
   }
-
-  struct surface_point {
-    double distance;
-    vec3 normal;
-  };
 
   surface_point nearest(const vec3& x) const noexcept {
     const vec3 offset = x - base;

@@ -9,6 +9,7 @@
 #include <pebble/wall/direction.hpp>
 #include <pebble/wall/spin.hpp>
 #include <pebble/wall/surface_mesh.hpp>
+#include <pebble/wall/surface_point.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -59,11 +60,6 @@ struct disc {
   void tessellate(surface_mesh& mesh, const display_bounds&) const {
     mesh.add_band(normal, detail::any_perpendicular(normal), centre, inner_radius, centre, radius);
   }
-
-  struct surface_point {
-    double distance;
-    vec3 normal;
-  };
 
   surface_point nearest(const vec3& x) const noexcept {
     const vec3 offset = x - centre;

@@ -12,6 +12,7 @@
 #include <pebble/wall/side.hpp>
 #include <pebble/wall/spin.hpp>
 #include <pebble/wall/surface_mesh.hpp>
+#include <pebble/wall/surface_point.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -65,11 +66,6 @@ struct frustum {
     mesh.add_band(axis, detail::any_perpendicular(axis), base, start_radius, base + length * axis,
                   end_radius);
   }
-
-  struct surface_point {
-    double distance;
-    vec3 normal;
-  };
 
   surface_point nearest(const vec3& x) const noexcept {
     const vec3 offset = x - base;

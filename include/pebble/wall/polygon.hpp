@@ -8,6 +8,7 @@
 #include <pebble/core/vec3.hpp>
 #include <pebble/wall/direction.hpp>
 #include <pebble/wall/surface_mesh.hpp>
+#include <pebble/wall/surface_point.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -84,11 +85,6 @@ struct polygon {
 
   /// The plate, for output.
   void tessellate(surface_mesh& mesh, const display_bounds&) const { mesh.add_convex(vertices); }
-
-  struct surface_point {
-    double distance;
-    vec3 normal;
-  };
 
   surface_point nearest(const vec3& x) const noexcept {
     const double height = (x - vertices[0]).dot(normal_);

@@ -9,6 +9,7 @@
 #include <pebble/core/vec3.hpp>
 #include <pebble/wall/direction.hpp>
 #include <pebble/wall/surface_mesh.hpp>
+#include <pebble/wall/surface_point.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -58,11 +59,6 @@ struct rectangle {
     const vec3 u = half_length_u * direction_u, v = half_length_v * direction_v;
     mesh.add_convex({centre - u - v, centre + u - v, centre + u + v, centre - u + v});
   }
-
-  struct surface_point {
-    double distance;
-    vec3 normal;
-  };
 
   surface_point nearest(const vec3& x) const noexcept {
     const vec3 offset = x - centre, n = normal();
