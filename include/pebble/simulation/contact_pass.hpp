@@ -15,6 +15,7 @@
 #include <pebble/simulation/contact_levers.hpp>
 #include <pebble/simulation/work_split.hpp>
 #include <pebble/state/sphere_bodies.hpp>
+#include <pebble/wall/surface_point.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -208,14 +209,17 @@ class contact_pass {
     const vec3 wall_spin = wall.angular_velocity();
     for (std::uint32_t k = own.first; k < own.last; ++k) {
       const std::uint32_t e = candidates.element(k);
-      const double overlap = r[e] - wall.signed_distance(x[e]);
+      // One nearest-point query gives the distance and the normal (finite walls find both
+      // together; asking for each would find the nearest point twice per contact).
+      const wall::surface_point surface = wall::surface_at(wall, x[e]);
+      const double overlap = r[e] - surface.distance;
       if (overlap <= 0) {
         apart(k);
         continue;
       }
       const std::uint32_t b = bodies.body_of(e);
       if (violation) note_overlap(*violation, b, contact_record::wall, overlap, r[e]);
-      const vec3 n = -wall.normal_at(x[e]);
+      const vec3 n = -surface.normal;
       const vec3 arm = element_arm(x[e], bodies.position[b], r[e], overlap, n);
       const vec3 point = bodies.position[b] + arm;
       const vec3 wall_velocity = wall.velocity_at(point);

@@ -11,4 +11,15 @@ struct surface_point {
   vec3 normal;
 };
 
+/// Wall w's nearest surface point to x in one query: a kind with nearest(x) answers both the
+/// distance and the normal at once (finite kinds compute them together); any other kind is asked
+/// for its signed distance and its normal.
+template <class Wall>
+surface_point surface_at(const Wall& w, const vec3& x) noexcept {
+  if constexpr (requires { w.nearest(x); })
+    return w.nearest(x);
+  else
+    return {w.signed_distance(x), w.normal_at(x)};
+}
+
 }  // namespace pebble::wall
