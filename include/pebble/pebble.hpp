@@ -7,6 +7,7 @@
 #include <pebble/core/materials.hpp>
 #include <pebble/core/time_step.hpp>
 #include <pebble/insert/fill.hpp>
+#include <pebble/insert/orientations.hpp>
 #include <pebble/insert/random_stream.hpp>
 #include <pebble/insert/regions.hpp>
 #include <pebble/insert/size_distribution.hpp>

@@ -87,14 +87,16 @@ class simulation {
 
   /// Adds a sphere; returns its index. Throws invalid_parameter for a bad shape, a non-finite
   /// state, a rigid or unknown material, a material without pair parameters towards the ones
-  /// already present, or a body whose centre lies behind a wall (overlap above its radius).
+  /// already present, or a body overlapping a wall by more than overlap_limit() times its radius
+  /// (the first step would stop on it).
   particle_id add(const shape_type& shape, material_id mat, const vec3& position,
                   const vec3& velocity = vec3::Zero(),
                   const vec3& angular_velocity = vec3::Zero()) requires(!has_orientation) {
     const std::string where = detail::concat("add: particle #", bodies_.size());
     const resolved_material& m =
         check_new_body(where, shape, mat, position, velocity, angular_velocity);
-    detail::scene_checks::clear_of_walls(where, {{position, shape.radius}}, walls_);
+    detail::scene_checks::clear_of_walls(where, {{position, shape.radius}}, walls_,
+                                         overlap_limit());
     bodies_.push_back(position, velocity, angular_velocity, shape.radius, shape.mass(m.density),
                       shape.moment_of_inertia(m.density), mat.index);
     return body_added(mat);
@@ -104,7 +106,7 @@ class simulation {
   /// axisymmetric clump (normalised here), or the rotation from the body (principal) frame to
   /// space of a general one. Clumps of equal shape share one description. Throws
   /// invalid_parameter as for spheres, for a zero or non-finite orientation, and for an element
-  /// centre behind a wall.
+  /// overlapping a wall by more than overlap_limit() times its radius.
   particle_id add(const shape_type& shape, material_id mat, const vec3& position,
                   const orientation_type& orientation, const vec3& velocity = vec3::Zero(),
                   const vec3& angular_velocity = vec3::Zero()) requires has_orientation {
@@ -114,7 +116,7 @@ class simulation {
         check_new_body(where, shape, mat, position, velocity, angular_velocity);
     const orientation_type turned = bodies_type::normalised_orientation(where, orientation);
     detail::scene_checks::clear_of_walls(
-        where, bodies_type::element_spheres(shape, position, turned), walls_);
+        where, bodies_type::element_spheres(shape, position, turned), walls_, overlap_limit());
     const std::uint32_t cls = bodies_.intern(shape, mat.index, m.density);
     bodies_.push_back(cls, position, turned, velocity, angular_velocity);
     return body_added(mat);
@@ -132,9 +134,9 @@ class simulation {
     const auto& ex = bodies_.element_positions();
     const auto& er = bodies_.element_radii();
     for (std::uint32_t e = 0; e < ex.size(); ++e)
-      detail::scene_checks::not_behind(
+      detail::scene_checks::within_overlap_limit(
           detail::concat("add_wall: particle #", numbering_.particle_at(bodies_.body_of(e))), ex[e],
-          er[e], wall, set.walls.size());
+          er[e], wall, set.walls.size(), overlap_limit());
     set.walls.push_back(wall);
     set.material.push_back(mat.index);
     set.load.emplace_back();
@@ -177,6 +179,7 @@ class simulation {
                              detail::bound::closed);
     pass_.overlap_limit(fraction);
   }
+  double overlap_limit() const noexcept { return pass_.overlap_limit(); }
 
   /// Bodies are re-stored in spatial order at the first neighbour-list build and then at the
   /// first build at least `steps` steps after the last sort (default 1000; 0: never, the bodies
@@ -430,9 +433,9 @@ class simulation {
       const auto& ex = bodies_.element_positions();
       const auto& er = bodies_.element_radii();
       for (std::uint32_t e = 0; e < ex.size(); ++e)
-        detail::scene_checks::not_behind(
+        detail::scene_checks::within_overlap_limit(
             detail::concat(where, ": particle #", numbering_.particle_at(bodies_.body_of(e))),
-            ex[e], er[e], set.walls[w], w);
+            ex[e], er[e], set.walls[w], w, overlap_limit());
     } else {
       set.candidates[w].clear();
       set.load[w] = {};

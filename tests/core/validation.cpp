@@ -162,10 +162,17 @@ TEST_CASE("particles: radius, state, material and walls are checked") {
 
   sim.add_wall(wall::plane{{0, 0, 0}, {0, 0, 2}}, m.steel);
   CHECK(sim.wall(wall_id<wall::plane>{0}).normal == vec3::UnitZ());  // normalised
-  // Overlapping a wall by up to the radius is allowed (a deep contact), beyond it is not.
-  CHECK_NOTHROW(sim.add(shape::sphere{0.01}, m.glass, vec3(0, 0, 0.001)));
+  // Overlapping a wall by up to the run's overlap limit (half the radius by default) is
+  // allowed (a deep contact); beyond it the first step would stop, so add refuses it.
+  CHECK_NOTHROW(sim.add(shape::sphere{0.01}, m.glass, vec3(0, 0, 0.0051)));
+  CHECK(contains(message_of([&] { sim.add(shape::sphere{0.01}, m.glass, vec3(0, 0, 0.004)); }),
+                 "overlaps plane wall #0 by 0.006 m, more than the overlap limit 0.5 times its "
+                 "radius 0.01; allowed overlap range [0, 0.005]"));
+  sim.overlap_limit(1.0);  // the limit set for the run is the one add applies
+  CHECK_NOTHROW(sim.add(shape::sphere{0.01}, m.glass, vec3(0.1, 0, 0.001)));
   CHECK(contains(message_of([&] { sim.add(shape::sphere{0.01}, m.glass, vec3(0, 0, -0.002)); }),
-                 "overlaps plane wall #0 by 0.012 m, more than its radius 0.01"));
+                 "by 0.012 m, more than the overlap limit 1 times its radius 0.01"));
+  sim.overlap_limit(0.5);
   CHECK(contains(message_of([&] {
                    sim.add_wall(wall::plane{{0, 0, 0.5}, {0, 0, 1}}, m.steel);
                  }),

@@ -1,23 +1,32 @@
 #pragma once
-// Random non-overlapping insertion of spheres (pebble's `insert` of LIGGGHTS's insert/pack or
-// YADE's makeCloud): diameters drawn from a size_distribution, centres drawn uniformly in a
-// region (insert/regions.hpp) until each sphere lies inside it, clear of every particle already
+// Random non-overlapping insertion (pebble's counterpart of LIGGGHTS's insert/pack or YADE's
+// makeCloud): sizes drawn from a size_distribution, centres drawn uniformly in a region
+// (insert/regions.hpp) until the particle lies inside it, clear of every particle already
 // there or placed before and of every enabled wall; to a count, a mass or a packing fraction of
-// the region. A sphere that finds no free place in `attempts` tries ends the fill: the report
-// says how many were placed and that the target was not met (a region can be full); the fill
-// never loops for ever.
+// the region. Spheres take the drawn diameter; clumps are a template scaled so that its
+// equivalent-volume (or bounding) diameter is the drawn one, turned at random (uniform over
+// rotations, or over axis directions) or all alike, every element checked. A particle that finds
+// no free place in `attempts` tries ends the fill: the report says how many were placed and that
+// the target was not met (a region can be full); the fill never loops for ever.
 #include <pebble/core/error.hpp>
 #include <pebble/core/materials.hpp>
 #include <pebble/core/vec3.hpp>
+#include <pebble/insert/orientations.hpp>
 #include <pebble/insert/random_stream.hpp>
 #include <pebble/insert/size_distribution.hpp>
+#include <pebble/shape/axisymmetric_clump.hpp>
+#include <pebble/shape/clump.hpp>
 #include <pebble/shape/sphere.hpp>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <numbers>
+#include <optional>
+#include <type_traits>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 namespace pebble::insert {
@@ -93,10 +102,60 @@ class sphere_hash {
 
 }  // namespace fill_detail
 
-/// Fills `region` of `sim` with spheres of material `mat`; see the header comment.
-template <class Simulation, class Region>
-fill_report fill(Simulation& sim, Region region, const size_distribution& sizes, material_id mat,
-                 fill_target target, random_stream& random, std::size_t attempts = 1000) {
+/// Which diameter of a clump a size distribution gives.
+enum class clump_diameter {
+  equivalent_volume,  ///< of the sphere of equal volume (sieve and laser PSDs are read so)
+  bounding            ///< of the smallest sphere about the centroid that holds the clump
+};
+
+/// How a clump's turn is given to simulation::add: an axis, or a rotation.
+template <class Shape>
+struct orientation_for;
+template <>
+struct orientation_for<shape::axisymmetric_clump> {
+  using type = vec3;
+};
+template <>
+struct orientation_for<shape::clump> {
+  using type = Eigen::Quaterniond;
+};
+
+/// Clumps to insert: copies of `shape` scaled (shape.scaled, exact mass properties) so that
+/// their `diameter` follows `sizes`, turned at random or all to `orientation`.
+template <class Shape>
+struct clump_sizes {
+  Shape shape;
+  size_distribution sizes;
+  clump_diameter diameter = clump_diameter::equivalent_volume;
+  std::optional<typename orientation_for<Shape>::type> orientation = {};  ///< none: random
+
+  /// The template's own diameter of the chosen kind [m].
+  double template_diameter() const {
+    return diameter == clump_diameter::bounding
+               ? 2 * shape.bounding_radius()
+               : std::cbrt(6 * shape.volume() / std::numbers::pi);
+  }
+  /// The template scaled to diameter d (the template itself at its own diameter).
+  Shape sized(double d) const {
+    const double factor = d / template_diameter();
+    return factor == 1 ? shape : shape.scaled(factor);
+  }
+  /// The largest element radius any drawn clump has [m].
+  double largest_element() const {
+    double r = 0;
+    for (const auto& e : shape.elements()) r = std::max(r, e.radius);
+    return r * sizes.largest() / template_diameter();
+  }
+};
+
+namespace fill_detail {
+
+/// The fill itself, for any shape: `draw_shape(random)` gives the next particle's shape and
+/// `turned(random)` its orientation (ignored for spheres).
+template <class Simulation, class Region, class DrawShape, class Turn>
+fill_report fill_bodies(Simulation& sim, Region& region, material_id mat, fill_target target,
+                        random_stream& random, std::size_t attempts, double largest_element,
+                        DrawShape&& draw_shape, Turn&& turned) {
   const char* where = "insert::fill";
   region.prepare(pebble::detail::concat(where, ": region"));
   pebble::detail::require_positive(pebble::detail::concat(where, ": target amount"), target.amount);
@@ -109,11 +168,10 @@ fill_report fill(Simulation& sim, Region region, const size_distribution& sizes,
         pebble::detail::concat(where, ": attempts = 0; allowed range [1, inf)"));
   const double density = sim.material_registry()[mat].density;
 
-  double largest = sizes.largest() / 2;
   const auto& x = sim.bodies().element_positions();
   const auto& r = sim.bodies().element_radii();
-  for (const double ri : r) largest = std::max(largest, ri);
-  fill_detail::sphere_hash placed(2 * largest);
+  for (const double ri : r) largest_element = std::max(largest_element, ri);
+  sphere_hash placed(2 * largest_element);
   for (std::size_t e = 0; e < x.size(); ++e) placed.add(x[e], r[e]);
 
   const auto met = [&](const fill_report& so_far) {
@@ -127,30 +185,75 @@ fill_report fill(Simulation& sim, Region region, const size_distribution& sizes,
     }
     return true;
   };
+  const auto free = [&](const vec3& centre, double radius) {
+    if (!region.holds(centre, radius) || placed.overlaps(centre, radius)) return false;
+    bool clear = true;
+    sim.for_each_wall([&](const auto& w, auto, const vec3&) {
+      clear = clear && w.signed_distance(centre) >= radius;
+    });
+    return clear;
+  };
+  using orientation_type = typename Simulation::orientation_type;
+  std::vector<std::pair<vec3, double>> elements;
   fill_report report;
   while (!met(report)) {
-    const double radius = sizes.draw(random) / 2;
+    const auto shape = draw_shape(random);
     bool found = false;
     vec3 centre;
+    orientation_type turn{};
     for (std::size_t a = 0; a < attempts && !found; ++a) {
       centre = region.draw(random);
-      if (!region.holds(centre, radius) || placed.overlaps(centre, radius)) continue;
-      bool clear = true;
-      sim.for_each_wall([&](const auto& w, auto, const vec3&) {
-        clear = clear && w.signed_distance(centre) >= radius;
-      });
-      found = clear;
+      if constexpr (Simulation::has_orientation) {
+        turn = turned(random);
+        elements = Simulation::bodies_type::element_spheres(shape, centre, turn);
+      } else {
+        elements.assign(1, {centre, shape.radius});
+      }
+      found = std::all_of(elements.begin(), elements.end(),
+                          [&](const auto& e) { return free(e.first, e.second); });
     }
     if (!found) return report;  // full: the report says how far it got
-    sim.add(shape::sphere{radius}, mat, centre);
-    placed.add(centre, radius);
-    const double volume = 4.0 / 3.0 * 3.14159265358979323846 * radius * radius * radius;
+    if constexpr (Simulation::has_orientation)
+      sim.add(shape, mat, centre, turn);
+    else
+      sim.add(shape, mat, centre);
+    for (const auto& [xe, re] : elements) placed.add(xe, re);
     ++report.placed;
-    report.volume += volume;
-    report.mass += density * volume;
+    report.volume += shape.volume();
+    report.mass += density * shape.volume();
   }
   report.complete = true;
   return report;
+}
+
+}  // namespace fill_detail
+
+/// Fills `region` of `sim` with spheres of material `mat` whose diameters follow `sizes`; see
+/// the header comment.
+template <class Simulation, class Region>
+fill_report fill(Simulation& sim, Region region, const size_distribution& sizes, material_id mat,
+                 fill_target target, random_stream& random, std::size_t attempts = 1000) {
+  return fill_detail::fill_bodies(
+      sim, region, mat, target, random, attempts, sizes.largest() / 2,
+      [&](random_stream& g) { return shape::sphere{sizes.draw(g) / 2}; },
+      [](random_stream&) { return 0; });
+}
+
+/// Fills `region` of `sim` with clumps of material `mat` scaled and turned as `clumps` says; see
+/// the header comment.
+template <class Simulation, class Region, class Shape>
+fill_report fill(Simulation& sim, Region region, const clump_sizes<Shape>& clumps,
+                 material_id mat, fill_target target, random_stream& random,
+                 std::size_t attempts = 1000) {
+  static_assert(std::is_same_v<typename Simulation::shape_type, Shape>,
+                "the clumps must be of the simulation's shape");
+  return fill_detail::fill_bodies(
+      sim, region, mat, target, random, attempts, clumps.largest_element(),
+      [&](random_stream& g) { return clumps.sized(clumps.sizes.draw(g)); },
+      [&](random_stream& g) {
+        return clumps.orientation ? *clumps.orientation
+                                  : random_orientation<typename orientation_for<Shape>::type>(g);
+      });
 }
 
 }  // namespace pebble::insert

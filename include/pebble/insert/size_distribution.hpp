@@ -31,6 +31,15 @@ struct size_class {
 
 class size_distribution {
  public:
+  /// Every particle of one diameter [m] (a monodisperse fill; for clumps, the template's own
+  /// size when the diameter is the template's).
+  static size_distribution single(double diameter) {
+    pebble::detail::require_positive("size_distribution::single: diameter", diameter);
+    size_distribution d(law::classes, diameter, diameter, size_basis::number);
+    d.table_.push_back({diameter, diameter, 1.0});
+    return d;
+  }
+
   /// Diameters uniform in [smallest, largest] [m] (by number: each diameter as likely; by mass:
   /// each diameter carrying as much mass).
   static size_distribution uniform(double smallest, double largest,

@@ -7,6 +7,7 @@
 #include <pebble/shape/detail/axial_union.hpp>
 #include <pebble/shape/element.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <string_view>
@@ -63,6 +64,33 @@ class axisymmetric_clump {
 
   void validate(std::string_view) const noexcept {}  // checked on construction
   double mass(double density) const noexcept { return density * mass_.volume; }
+
+  /// Radius of the smallest sphere about the centroid holding every element [m].
+  double bounding_radius() const noexcept {
+    double r = 0;
+    for (const auto& e : elements_) r = std::max(r, std::abs(e.offset) + e.radius);
+    return r;
+  }
+
+  /// The same shape `factor` times larger: offsets and radii times `factor`, volume times
+  /// factor^3 and inertias per unit density times factor^5, exactly (either mass model).
+  /// Named `type_name`, or this type's name.
+  axisymmetric_clump scaled(double factor, std::string type_name = {}) const {
+    const std::string where = "axisymmetric_clump '" + type_name_ + "' scaled: factor";
+    pebble::detail::require_positive(where, factor);
+    axisymmetric_clump out = *this;
+    if (!type_name.empty()) out.type_name_ = std::move(type_name);
+    for (auto& e : out.elements_) {
+      e.offset *= factor;
+      e.radius *= factor;
+    }
+    const double f5 = std::pow(factor, 5);
+    out.mass_.volume *= factor * factor * factor;
+    out.mass_.centroid *= factor;
+    out.mass_.axial_inertia *= f5;
+    out.mass_.transverse_inertia *= f5;
+    return out;
+  }
 
   friend bool operator==(const axisymmetric_clump& a, const axisymmetric_clump& b) {
     return a.model_ == b.model_ && a.type_name_ == b.type_name_ && a.elements_ == b.elements_;

@@ -73,6 +73,32 @@ class clump {
   void validate(std::string_view) const noexcept {}  // checked on construction
   double mass(double density) const noexcept { return density * volume_; }
 
+  /// Radius of the smallest sphere about the centroid holding every element [m]: what an
+  /// insertion, a neighbour search or a container must leave room for.
+  double bounding_radius() const noexcept {
+    double r = 0;
+    for (const auto& e : body_) r = std::max(r, e.centre.norm() + e.radius);
+    return r;
+  }
+
+  /// The same shape `factor` times larger (EDEM's scale factor): element centres and radii
+  /// times `factor`, volume times factor^3, inertia per unit density times factor^5, exactly
+  /// (no new integration), in the same body frame. Named `type_name`, or this type's name.
+  clump scaled(double factor, std::string type_name = {}) const {
+    pebble::detail::require_positive(where() + " scaled: factor", factor);
+    clump out = *this;
+    if (!type_name.empty()) out.type_name_ = std::move(type_name);
+    for (auto* list : {&out.input_, &out.body_})
+      for (auto& e : *list) {
+        e.centre *= factor;
+        e.radius *= factor;
+      }
+    out.volume_ *= factor * factor * factor;
+    out.principal_ *= std::pow(factor, 5);
+    out.centroid_ *= factor;
+    return out;
+  }
+
   friend bool operator==(const clump& a, const clump& b) {
     return a.type_name_ == b.type_name_ && a.body_ == b.body_ && a.principal_ == b.principal_;
   }

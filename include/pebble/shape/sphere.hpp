@@ -18,10 +18,11 @@ struct sphere {
   void validate(std::string_view where) const {
     pebble::detail::require_positive(pebble::detail::concat(where, " sphere.radius"), radius);
   }
+  /// 4/3 pi R^3 [m^3]
+  double volume() const noexcept { return 4.0 / 3.0 * std::numbers::pi * radius * radius * radius; }
   /// m = rho 4/3 pi R^3 [kg]
-  double mass(double density) const noexcept {
-    return density * 4.0 / 3.0 * std::numbers::pi * radius * radius * radius;
-  }
+  double mass(double density) const noexcept { return density * volume(); }
+  double bounding_radius() const noexcept { return radius; }
   /// I = 2/5 m R^2 [kg m^2]
   double moment_of_inertia(double density) const noexcept {
     return 0.4 * mass(density) * radius * radius;

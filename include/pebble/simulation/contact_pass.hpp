@@ -43,6 +43,7 @@ class contact_pass {
 
   /// Overlaps above this fraction of the smaller radius are reported (validated by the caller).
   void overlap_limit(double fraction) noexcept { overlap_limit_ = fraction; }
+  double overlap_limit() const noexcept { return overlap_limit_; }
 
   /// Thread `lane`'s part of the pass: it zeroes the loads of its bodies, then adds the loads of
   /// the neighbour-list rows and wall candidates of its elements; loads on later threads'

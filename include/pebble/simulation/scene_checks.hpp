@@ -7,6 +7,7 @@
 #include <pebble/core/materials.hpp>
 #include <pebble/core/vec3.hpp>
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -50,31 +51,32 @@ class scene_checks {
   void particle_uses(material_id mat) { particle_materials_[mat.index] = true; }
   void wall_uses(material_id mat) { wall_materials_[mat.index] = true; }
 
-  /// Throws unless every element sphere (centre, radius) lies in front of every wall.
+  /// Throws unless every element sphere (centre, radius) overlaps every wall by at most
+  /// `limit` times its radius (the run's overlap limit, which the first step would enforce).
   template <class Walls>
   static void clear_of_walls(const std::string& where,
                              const std::vector<std::pair<vec3, double>>& elements,
-                             const Walls& walls) {
+                             const Walls& walls, double limit) {
     walls.for_each_set([&](const auto& set) {
       for (std::size_t w = 0; w < set.walls.size(); ++w)
         if (set.enabled[w])
-          for (const auto& [x, r] : elements) not_behind(where, x, r, set.walls[w], w);
+          for (const auto& [x, r] : elements)
+            within_overlap_limit(where, x, r, set.walls[w], w, limit);
     });
   }
 
-  /// Throws if the centre x of an element of `radius` lies behind wall w (number wall_index).
+  /// Throws if an element of `radius` centred at x overlaps wall w (number wall_index) by more
+  /// than `limit` times its radius; the distance is unsigned for walls touched from both sides.
   template <class Wall>
-  static void not_behind(const std::string& where, const vec3& x, double radius, const Wall& w,
-                         std::size_t wall_index) {
-    if constexpr (Wall::two_sided) {
-      return;  // touched from both sides: no centre lies behind it
-    }
+  static void within_overlap_limit(const std::string& where, const vec3& x, double radius,
+                                   const Wall& w, std::size_t wall_index, double limit) {
     const double d = w.signed_distance(x);
-    if (d < 0)
+    const double overlap = radius - (Wall::two_sided ? std::abs(d) : d);
+    if (overlap > limit * radius)
       throw invalid_parameter(concat(where, " at (", x.x(), ", ", x.y(), ", ", x.z(), ") overlaps ",
-                                     Wall::name, " wall #", wall_index, " by ", radius - d,
-                                     " m, more than its radius ", radius,
-                                     "; allowed overlap range [0, radius]"));
+                                     Wall::name, " wall #", wall_index, " by ", overlap,
+                                     " m, more than the overlap limit ", limit, " times its radius ",
+                                     radius, "; allowed overlap range [0, ", limit * radius, "]"));
   }
 
  private:

@@ -19,6 +19,7 @@
 #include <cmath>
 #include <cstdint>
 #include <string>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -184,6 +185,10 @@ struct clump_bodies {
   // Shared descriptions.
   std::vector<type_record> types;
   std::vector<class_record> classes;
+  /// Types by a digest of name and volume, so that interning stays cheap when a size
+  /// distribution makes every body's (scaled) type a new one.
+  std::unordered_multimap<std::size_t, std::uint32_t> type_of_digest;
+  std::unordered_map<std::uint64_t, std::uint32_t> class_of_type_and_material;
 
   std::size_t size() const noexcept { return position.size(); }
   index_range all() const noexcept { return {0, static_cast<std::uint32_t>(size())}; }
@@ -221,15 +226,24 @@ struct clump_bodies {
 
   /// The class of `shape` in a material of `density`, adding type and class when new.
   std::uint32_t intern(const Shape& shape, std::uint32_t mat, double density) {
-    std::uint32_t type = 0;
-    while (type < types.size() && !(types[type].shape == shape)) ++type;
-    if (type == types.size())
+    const std::size_t digest =
+        std::hash<std::string>{}(shape.type_name()) ^ std::hash<double>{}(shape.volume());
+    auto type = static_cast<std::uint32_t>(types.size());
+    for (auto [it, end] = type_of_digest.equal_range(digest); it != end; ++it)
+      if (types[it->second].shape == shape) type = it->second;
+    if (type == types.size()) {
       types.push_back({shape, traits::offsets(shape), traits::radii(shape)});
-    for (std::uint32_t c = 0; c < classes.size(); ++c)
-      if (classes[c].type == type && classes[c].material == mat) return c;
+      type_of_digest.emplace(digest, type);
+    }
+    const std::uint64_t key = std::uint64_t{type} << 32 | mat;
+    if (const auto known = class_of_type_and_material.find(key);
+        known != class_of_type_and_material.end())
+      return known->second;
     const auto inv = traits::inverse(shape, density);
     classes.push_back({type, mat, 1 / shape.mass(density), inv, traits::largest(inv)});
-    return static_cast<std::uint32_t>(classes.size() - 1);
+    const auto added = static_cast<std::uint32_t>(classes.size() - 1);
+    class_of_type_and_material.emplace(key, added);
+    return added;
   }
 
   void push_back(std::uint32_t cls, const vec3& x, const orientation_type& o, const vec3& v,

@@ -1,0 +1,147 @@
+// Clumps in: scaled copies keep their mass properties exactly (volume s^3, inertia s^5, checked
+// against a fresh integration of the scaled elements), bounding radii against closed forms, and
+// fills of both clump kinds with every element inside the region and clear of every element of
+// the other bodies, orientations isotropic when random and all alike when given.
+#include <pebble/clumps.hpp>
+#include <pebble/pebble.hpp>
+
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <numbers>
+#include <support/bundle.hpp>
+#include <support/errors.hpp>
+#include <support/scenes.hpp>
+#include <vector>
+
+namespace {
+
+using namespace pebble;
+using insert::fill_target;
+using insert::size_distribution;
+
+const shape::clump& pair_clump() {
+  // Two spheres of 1 mm and 0.6 mm radius, centres 1.2 mm apart.
+  static const shape::clump c("pair", {{{0, 0, 0}, 1e-3}, {{1.2e-3, 0, 0}, 0.6e-3}});
+  return c;
+}
+
+/// The smallest gap between elements of different bodies (negative: an overlap).
+template <class Sim>
+double smallest_element_gap(const Sim& sim) {
+  const auto& b = sim.bodies();
+  const auto& x = b.element_positions();
+  const auto& r = b.element_radii();
+  double gap = 1e9;
+  for (std::uint32_t i = 0; i < x.size(); ++i)
+    for (std::uint32_t j = i + 1; j < x.size(); ++j)
+      if (b.body_of(i) != b.body_of(j)) gap = std::min(gap, (x[i] - x[j]).norm() - r[i] - r[j]);
+  return gap;
+}
+
+}  // namespace
+
+TEST_CASE("a scaled clump has the mass properties of its scaled elements") {
+  const shape::clump& c = pair_clump();
+  const double s = 1.7;
+  const shape::clump big = c.scaled(s, "pair-big");
+  CHECK(big.type_name() == "pair-big");
+  CHECK(c.scaled(s).type_name() == "pair");
+  CHECK(big.volume() == doctest::Approx(c.volume() * s * s * s).epsilon(1e-14));
+  for (int k = 0; k < 3; ++k)
+    CHECK(big.principal_inertia()[k] ==
+          doctest::Approx(c.principal_inertia()[k] * std::pow(s, 5)).epsilon(1e-14));
+  // Independent: integrate the scaled element list afresh (tolerance 1e-5 of the integration).
+  std::vector<shape::element> scaled_elements;
+  for (const auto& e : c.input_elements()) scaled_elements.push_back({s * e.centre, s * e.radius});
+  const shape::clump fresh("fresh", scaled_elements);
+  CHECK(big.volume() == doctest::Approx(fresh.volume()).epsilon(2e-5));
+  for (int k = 0; k < 3; ++k)
+    CHECK(big.principal_inertia()[k] == doctest::Approx(fresh.principal_inertia()[k]).epsilon(5e-5));
+  CHECK((big.centroid() - fresh.centroid()).norm() < 1e-5 * 1.2e-3 * s);
+  for (std::size_t k = 0; k < 2; ++k)
+    CHECK((big.elements()[k].centre - fresh.elements()[k].centre).norm() < 1e-9);
+
+  // Bounding radius about the centroid: the larger of |c_k - centroid| + r_k.
+  const double xc = c.centroid().x();
+  CHECK(c.bounding_radius() ==
+        doctest::Approx(std::max(xc + 1e-3, 1.2e-3 - xc + 0.6e-3)).epsilon(1e-12));
+  CHECK(big.bounding_radius() == doctest::Approx(s * c.bounding_radius()).epsilon(1e-14));
+  CHECK(test::contains(test::message_of([&] { (void)c.scaled(0); }),
+                       "clump 'pair' scaled: factor = 0 is outside the allowed range (0, inf)"));
+
+  // Axisymmetric: two equal spheres of radius a with centres 2d apart; the exact union's
+  // centroid is midway, so the bounding radius is d + a.
+  const shape::axisymmetric_clump rod("rod", {{0, 1e-3}, {1.5e-3, 1e-3}});
+  CHECK(rod.bounding_radius() == doctest::Approx(0.75e-3 + 1e-3).epsilon(1e-12));
+  const auto rod3 = rod.scaled(3);
+  CHECK(rod3.volume() == doctest::Approx(27 * rod.volume()).epsilon(1e-14));
+  CHECK(rod3.axial_inertia() == doctest::Approx(243 * rod.axial_inertia()).epsilon(1e-14));
+  CHECK(rod3.transverse_inertia() == doctest::Approx(243 * rod.transverse_inertia()).epsilon(1e-14));
+  const shape::axisymmetric_clump rod_fresh("rod", {{0, 3e-3}, {4.5e-3, 3e-3}});
+  CHECK(rod3.volume() == doctest::Approx(rod_fresh.volume()).epsilon(1e-12));
+  CHECK(rod3.transverse_inertia() == doctest::Approx(rod_fresh.transverse_inertia()).epsilon(1e-12));
+  for (std::size_t k = 0; k < 2; ++k)
+    CHECK(rod3.elements()[k].offset ==
+          doctest::Approx(rod_fresh.elements()[k].offset).epsilon(1e-12));
+}
+
+TEST_CASE("general clumps fill a box at random orientations, sized by equivalent diameter") {
+  const test::glass_and_wall m;
+  simulation<test::shaped<shape::clump>> sim(m.mats);
+  const shape::clump& c = pair_clump();
+  const double d_template = std::cbrt(6 * c.volume() / std::numbers::pi);
+  insert::random_stream random(5);
+  const insert::box_region box{{0, 0, 0}, {0.03, 0.03, 0.03}};
+  const insert::clump_sizes<shape::clump> sizes{
+      c, size_distribution::uniform(0.8 * d_template, 1.5 * d_template)};
+  const auto report = insert::fill(sim, box, sizes, m.glass, fill_target::count(400), random);
+  REQUIRE(report.complete);
+  CHECK(sim.size() == 400);
+  CHECK(smallest_element_gap(sim) >= 0);
+  const auto& x = sim.bodies().element_positions();
+  const auto& r = sim.bodies().element_radii();
+  for (std::size_t e = 0; e < x.size(); ++e) CHECK(box.holds(x[e], r[e]));
+  double volume = 0, smallest = 1e9, largest = 0;
+  mat3 order = mat3::Zero();  // <a a^T> of the body x axes: I/3 when isotropic
+  for (const particle_id p : sim.particles()) {
+    const double v = sim.mass(p) / 2500;
+    volume += v;
+    const double d = std::cbrt(6 * v / std::numbers::pi);
+    smallest = std::min(smallest, d);
+    largest = std::max(largest, d);
+    const vec3 a = sim.orientation(p) * vec3::UnitX();
+    order += a * a.transpose() / 400.0;
+  }
+  CHECK(report.volume == doctest::Approx(volume).epsilon(1e-12));
+  CHECK(smallest >= 0.8 * d_template * (1 - 1e-12));
+  CHECK(largest <= 1.5 * d_template * (1 + 1e-12));
+  CHECK(largest > 1.4 * d_template);  // the range is used
+  // Each entry of <a a^T> has a standard error near 0.3 / sqrt(400) = 0.015; 5 of them allowed.
+  CHECK((order - mat3::Identity() / 3).cwiseAbs().maxCoeff() < 0.075);
+}
+
+TEST_CASE("axisymmetric clumps fill a cylinder; a given orientation is kept; bounding sizes") {
+  const test::glass_and_wall m;
+  simulation<test::shaped<shape::axisymmetric_clump>> sim(m.mats);
+  const shape::axisymmetric_clump rod("rod", {{0, 1e-3}, {1e-3, 1e-3}, {2e-3, 1e-3}});
+  insert::random_stream random(9);
+  const insert::cylinder_region can{{0, 0, 0}, {0, 0, 1}, 0.01, 0.02};
+  const vec3 up = vec3::UnitZ();
+  const insert::clump_sizes<shape::axisymmetric_clump> sizes{
+      rod, size_distribution::single(4e-3), insert::clump_diameter::bounding, up};
+  // Centres 1 mm either side of the centroid, radius 1 mm: the template's bounding diameter is
+  // 4 mm, so the copies are the template itself.
+  CHECK(sizes.template_diameter() == doctest::Approx(4e-3).epsilon(1e-12));
+  const auto report = insert::fill(sim, can, sizes, m.glass, fill_target::count(60), random);
+  REQUIRE(report.complete);
+  CHECK(smallest_element_gap(sim) >= 0);
+  for (const particle_id p : sim.particles()) {
+    CHECK(sim.orientation(p) == up);
+    CHECK(sim.mass(p) == doctest::Approx(rod.mass(2500)).epsilon(1e-14));
+  }
+  const auto& x = sim.bodies().element_positions();
+  const auto& r = sim.bodies().element_radii();
+  for (std::size_t e = 0; e < x.size(); ++e) CHECK(can.holds(x[e], r[e]));
+  CHECK(sim.bodies().types.size() == 1);  // one template, one type
+}
