@@ -168,11 +168,15 @@ TEST_CASE("particles: radius, state, material and walls are checked") {
   CHECK(contains(message_of([&] { sim.add(shape::sphere{0.01}, m.glass, vec3(0, 0, 0.004)); }),
                  "overlaps plane wall #0 by 0.006 m, more than the overlap limit 0.5 times its "
                  "radius 0.01; allowed overlap range [0, 0.005]"));
-  sim.overlap_limit(1.0);  // the limit set for the run is the one add applies
-  CHECK_NOTHROW(sim.add(shape::sphere{0.01}, m.glass, vec3(0.1, 0, 0.001)));
-  CHECK(contains(message_of([&] { sim.add(shape::sphere{0.01}, m.glass, vec3(0, 0, -0.002)); }),
-                 "by 0.012 m, more than the overlap limit 1 times its radius 0.01"));
-  sim.overlap_limit(0.5);
+  {
+    simulation<plane_config> deep(m.mats);  // the limit set for the run is the one add applies
+    deep.overlap_limit(1.0);
+    deep.add_wall(wall::plane{{0, 0, 0}, {0, 0, 1}}, m.steel);
+    CHECK_NOTHROW(deep.add(shape::sphere{0.01}, m.glass, vec3(0.1, 0, 0.001)));
+    CHECK(contains(
+        message_of([&] { deep.add(shape::sphere{0.01}, m.glass, vec3(0, 0, -0.002)); }),
+        "by 0.012 m, more than the overlap limit 1 times its radius 0.01"));
+  }
   CHECK(contains(message_of([&] {
                    sim.add_wall(wall::plane{{0, 0, 0.5}, {0, 0, 1}}, m.steel);
                  }),
