@@ -53,22 +53,18 @@ int main() {
   }
   std::printf("  ('apart': so few elements inscribed in the solid do not touch each other)\n\n");
 
-  std::printf("Santos et al. multi-sphere particles, fitted to Table 2\n");
-  std::printf("  %-9s %-9s %9s %9s %8s %10s %10s %10s\n", "particle", "layout", "V [mm3]",
-              "A [mm2]", "psi", "d [mm]", "s [mm]", "span [mm]");
-  const char* layouts[] = {"pair", "triangle", "line"};
-  for (int k = 1; k <= 3; ++k) {
+  std::printf("Santos et al. Shapes 2-4 (Table 2), inside the 10 mm circumscribed sphere\n");
+  std::printf("  %-9s %-9s %9s %9s %8s %10s %10s %12s\n", "particle", "layout", "V [mm3]",
+              "A [mm2]", "psi", "d [mm]", "s [mm]", "bound [mm]");
+  const char* layouts[] = {"pair", "triangle", "triangle"};
+  for (int k = 2; k <= 4; ++k) {
     const shape::clump c = gen::santos_particle(k);
     const auto m = gen::measure_union(c.input_elements());
     const auto& e = c.input_elements();
-    double span = 0;
-    for (const auto& a : e)
-      for (const auto& b : e)
-        span = std::max(span, (a.centre - b.centre).norm() + a.radius + b.radius);
-    std::printf("  santos-%d  %-9s %9.2f %9.2f %8.3f %10.3f %10.3f %10.3f\n", k, layouts[k - 1],
+    std::printf("  shape-%d   %-9s %9.2f %9.2f %8.3f %10.3f %10.3f %12.3f\n", k, layouts[k - 2],
                 m.volume * 1e9, m.area * 1e6, gen::sphericity(m.volume, m.area), 2e3 * e[0].radius,
-                1e3 * (e[1].centre - e[0].centre).norm(), span * 1e3);
-    io::write_clump(out / ("santos-" + std::to_string(k) + ".txt"), c);
+                1e3 * (e[1].centre - e[0].centre).norm(), 2e3 * c.bounding_radius());
+    io::write_clump(out / ("santos-shape-" + std::to_string(k) + ".txt"), c);
   }
   std::printf("\nSand-like grains (d_eq = 0.34 mm)\n  %-8s %8s %10s %10s\n", "spheres", "target",
               "aspect", "V error");

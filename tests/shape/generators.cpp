@@ -68,25 +68,40 @@ TEST_CASE("inscribed axisymmetric clumps approach their solids as elements are a
         "inscribe 'none': n = 0 elements; allowed range [1, inf)");
 }
 
-TEST_CASE("Santos et al. multi-sphere particles from their tabulated volumes and areas") {
-  constexpr double mm3 = 1e-9, mm2 = 1e-6;
-  const double volume[] = {190.85, 260.92, 260.42}, area[] = {169.65, 214.79, 243.96},
-               psi[] = {0.94, 0.92, 0.81};
-  for (int k = 1; k <= 3; ++k) {
+TEST_CASE("Santos et al.'s Shapes 1 to 4 fit the 10 mm sphere; 2 and 3 match Table 2") {
+  constexpr double mm = 1e-3, mm3 = 1e-9, mm2 = 1e-6;
+  // Table 2: volume [mm^3], particle surface [mm^2], sphericity.
+  const double volume[] = {523.60, 190.85, 260.92, 260.42},
+               area[] = {314.16, 169.65, 214.79, 243.96}, psi[] = {1.00, 0.94, 0.92, 0.81};
+  for (int k = 1; k <= 4; ++k) {
     CAPTURE(k);
     const clump c = gen::santos_particle(k);
+    CHECK(c.type_name() == "santos-shape-" + std::to_string(k));
+    CHECK(c.elements().size() == (k == 1 ? 1u : k == 2 ? 2u : 3u));
+    // Inside the circumscribing 10 mm sphere (about the centroid, which is its centre here).
+    CHECK(c.bounding_radius() <= 5 * mm * (1 + 1e-6));  // the centroid is integrated
     // Measured again, independently of the fit, at a tighter tolerance.
     const auto m = gen::measure_union(c.input_elements(), 1e-6);
+    CHECK(gen::sphericity(m.volume, m.area) == doctest::Approx(psi[k - 1]).epsilon(0.006));
+    if (k == 4) continue;  // see below
     CHECK(m.volume / mm3 == doctest::Approx(volume[k - 1]).epsilon(1e-4));
     CHECK(m.area / mm2 == doctest::Approx(area[k - 1]).epsilon(1e-4));
-    CHECK(gen::sphericity(m.volume, m.area) == doctest::Approx(psi[k - 1]).epsilon(0.006));
   }
-  // The first is two 6 mm spheres 3 mm apart.
-  const clump first = gen::santos_particle(1);
-  CHECK(first.elements().size() == 2);
-  CHECK(first.elements()[0].radius == doctest::Approx(0.003).epsilon(1e-4));
-  CHECK((first.elements()[0].centre - first.elements()[1].centre).norm() ==
+  // Shape 4 keeps Table 2's sphericity (V, A = 260.42, 243.96) and touches the 10 mm sphere;
+  // three spheres inside it cannot also have the table's volume (docs/physics/clumps.md).
+  const clump fourth = gen::santos_particle(4);
+  const auto m4 = gen::measure_union(fourth.input_elements(), 1e-6);
+  CHECK(gen::sphericity(m4.volume, m4.area) ==
+        doctest::Approx(gen::sphericity(260.42 * mm3, 243.96 * mm2)).epsilon(1e-5));
+  CHECK(fourth.bounding_radius() == doctest::Approx(5 * mm).epsilon(1e-6));
+  CHECK(m4.volume < 260.42 * mm3);
+  // Shape 2 is two 6 mm spheres 3 mm apart.
+  const clump second = gen::santos_particle(2);
+  CHECK(second.elements()[0].radius == doctest::Approx(0.003).epsilon(1e-4));
+  CHECK((second.elements()[0].centre - second.elements()[1].centre).norm() ==
         doctest::Approx(0.003).epsilon(1e-4));
+  CHECK(message_of([] { (void)gen::santos_particle(5); }) ==
+        "santos_particle: k = 5 is outside the allowed range [1, 4]");
   // Two equal spheres: the lens and cap formulas against the integrator.
   const double r = 1, s = 1.2, lens = M_PI * (4 * r + s) * (2 * r - s) * (2 * r - s) / 12;
   const auto two = gen::measure_union(gen::arranged(gen::arrangement::pair, r, s));
@@ -115,7 +130,7 @@ TEST_CASE("sand-like clumps of 6 to 8 spheres reach their aspect ratio") {
 TEST_CASE("clump files round-trip and report malformed lines") {
   const auto dir = std::filesystem::temp_directory_path() / "pebble_clump_files";
   std::filesystem::remove_all(dir);
-  const clump tri = gen::santos_particle(2);
+  const clump tri = gen::santos_particle(3);
   io::write_clump(dir / "tri.txt", tri);
   const clump again = io::read_clump(dir / "tri.txt", "tri again");
   CHECK(again.volume() == doctest::Approx(tri.volume()).epsilon(1e-4));
