@@ -10,6 +10,7 @@
 #include <pebble/insert/orientations.hpp>
 #include <pebble/insert/random_stream.hpp>
 #include <pebble/insert/regions.hpp>
+#include <pebble/insert/removal.hpp>
 #include <pebble/insert/size_distribution.hpp>
 #include <pebble/integrate/symplectic_euler.hpp>
 #include <pebble/integrate/velocity_verlet.hpp>
@@ -18,6 +19,7 @@
 #include <pebble/io/triangle_load_writer.hpp>
 #include <pebble/io/vtk_writer.hpp>
 #include <pebble/io/wall_load_writer.hpp>
+#include <pebble/observe/at_time.hpp>
 #include <pebble/observe/every.hpp>
 #include <pebble/observe/observables.hpp>
 #include <pebble/observe/packing.hpp>

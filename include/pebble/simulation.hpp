@@ -11,6 +11,7 @@
 #include <pebble/core/materials.hpp>
 #include <pebble/core/pair_table.hpp>
 #include <pebble/core/particle_id.hpp>
+#include <pebble/core/removed_particles.hpp>
 #include <pebble/core/time_step.hpp>
 #include <pebble/detail/config_check.hpp>
 #include <pebble/detail/contact_kernel.hpp>
@@ -120,6 +121,36 @@ class simulation {
     const std::uint32_t cls = bodies_.intern(shape, mat.index, m.density);
     bodies_.push_back(cls, position, turned, velocity, angular_velocity);
     return body_added(mat);
+  }
+
+  /// Removes, between steps, the particles p for which leaves(sim, p) is true (sim const);
+  /// returns how many and their mass. The others keep their numbers, and their contacts keep
+  /// their histories; a removed particle's number is refused from then on and not given out
+  /// again. The loads are re-evaluated before the next step.
+  template <class Leaves>
+  removed_particles remove_particles(Leaves&& leaves) {
+    removed_particles out;
+    std::vector<std::uint32_t> kept;
+    kept.reserve(bodies_.size());
+    for (std::uint32_t slot = 0; slot < bodies_.size(); ++slot) {
+      if (leaves(std::as_const(*this), particle_id{numbering_.particle_at(slot)})) {
+        ++out.count;
+        out.mass += bodies_.mass(slot);
+      } else {
+        kept.push_back(slot);
+      }
+    }
+    if (out.count == 0) return out;
+    gather_pending_spills();  // spills name bodies by slot
+    neighbors_.keep_only(bodies_, walls_, numbering_, kept);
+    work_.forget_timings();
+    scene_changed();
+    return out;
+  }
+  /// Removes particle i (see remove_particles).
+  void remove(particle_id i) {
+    checked(i);
+    remove_particles([i](const simulation&, particle_id p) { return p == i; });
   }
 
   /// Adds a wall of a kind listed in Config::walls, made of `mat` (which may be rigid).
@@ -249,16 +280,18 @@ class simulation {
   }
 
   /// Advances by `duration` (rounded to whole steps), calling each observer with the simulation
-  /// before the first step and after every step; see pebble::every.
+  /// before the first step and after every step; see pebble::every. An observer that takes the
+  /// simulation by non-const reference may change the scene (open a gate, remove or insert
+  /// particles, start a motion); the change takes effect from the next step.
   template <class... Observers>
   void run(double duration, Observers&&... observers) {
     detail::require_non_negative("run: duration", duration);
     prepare();
     const auto count = static_cast<std::uint64_t>(std::llround(duration / dt_));
-    (observers(std::as_const(*this)), ...);
+    (notify(observers), ...);
     for (std::uint64_t k = 0; k < count; ++k) {
       step();
-      (observers(std::as_const(*this)), ...);
+      (notify(observers), ...);
     }
   }
 
@@ -270,11 +303,11 @@ class simulation {
     detail::require_non_negative("run_until: longest", longest);
     prepare();
     const auto count = static_cast<std::uint64_t>(std::llround(longest / dt_));
-    (observers(std::as_const(*this)), ...);
+    (notify(observers), ...);
     if (done(std::as_const(*this))) return true;
     for (std::uint64_t k = 0; k < count; ++k) {
       step();
-      (observers(std::as_const(*this)), ...);
+      (notify(observers), ...);
       if (done(std::as_const(*this))) return true;
     }
     return false;
@@ -293,10 +326,13 @@ class simulation {
   // ---- state -----------------------------------------------------------------------------
 
   std::size_t size() const noexcept { return bodies_.size(); }
-  /// The handles of all particles, in the order they were added.
+  /// The handles of the particles present, in the order they were added.
   particle_range particles() const noexcept {
-    return particle_range(static_cast<std::uint32_t>(bodies_.size()));
+    const auto& present = numbering_.present_particles();
+    return particle_range(present.data(), present.data() + present.size());
   }
+  /// Whether particle i is present (it was added and not removed).
+  bool contains(particle_id i) const noexcept { return numbering_.present(i.index); }
   double time() const noexcept { return time_; }
   std::uint64_t steps() const noexcept { return steps_; }
 
@@ -552,9 +588,12 @@ class simulation {
 
   /// The storage slot of particle i, which must exist.
   std::uint32_t checked(particle_id i) const {
-    if (i.index >= bodies_.size())
-      throw invalid_parameter(detail::concat(
-          "particle index ", i.index, " is outside the allowed range [0, ", bodies_.size(), ")"));
+    if (!numbering_.present(i.index))
+      throw invalid_parameter(
+          i.index < numbering_.issued()
+              ? detail::concat("particle #", i.index, " has been removed")
+              : detail::concat("particle index ", i.index, " is outside the allowed range [0, ",
+                               numbering_.issued(), ")"));
     return numbering_.slot_of(i.index);
   }
 
@@ -648,6 +687,16 @@ class simulation {
     if (neighbors_.rebuild(bodies_, walls_, numbering_, steps_, work_))
       work_.forget_timings();  // timed in the old order
     share_work();
+  }
+
+  /// Calls an observer of run or run_until: with the simulation itself when it takes a
+  /// non-const reference (it may change the scene), else read-only.
+  template <class Observer>
+  void notify(Observer& observer) {
+    if constexpr (std::is_invocable_v<Observer&, simulation&>)
+      observer(*this);
+    else
+      observer(std::as_const(*this));
   }
 
   /// Rebuilds the lists when the tracker says they are due; stops the run if the state has

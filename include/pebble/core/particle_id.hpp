@@ -1,7 +1,8 @@
 #pragma once
 // Handles of particles. A particle keeps the handle add() returned for the whole run, while its
 // storage slot may change (simulation::sort_interval); particles are numbered 0, 1, ... in the
-// order they were added, so a handle can also be made from that number.
+// order they were added, so a handle can also be made from that number. Removed particles'
+// numbers are not reused.
 #include <compare>
 #include <cstdint>
 #include <iterator>
@@ -15,7 +16,9 @@ struct particle_id {
   friend std::ostream& operator<<(std::ostream& out, particle_id p) { return out << p.index; }
 };
 
-/// The handles of particles 0 to count - 1, in order: `for (particle_id p : sim.particles())`.
+/// The handles of the particles present, ascending: `for (particle_id p : sim.particles())`.
+/// Particles are numbered in the order they were added; a removed particle's number is not
+/// reused, so after removals the numbers have gaps.
 class particle_range {
  public:
   class iterator {
@@ -23,26 +26,29 @@ class particle_range {
     using value_type = particle_id;
     using difference_type = std::ptrdiff_t;
     iterator() = default;
-    explicit iterator(std::uint32_t i) noexcept : i_(i) {}
-    particle_id operator*() const noexcept { return {i_}; }
+    explicit iterator(const std::uint32_t* at) noexcept : at_(at) {}
+    particle_id operator*() const noexcept { return {*at_}; }
     iterator& operator++() noexcept {
-      ++i_;
+      ++at_;
       return *this;
     }
-    iterator operator++(int) noexcept { return iterator(i_++); }
+    iterator operator++(int) noexcept { return iterator(at_++); }
     friend bool operator==(iterator, iterator) = default;
 
    private:
-    std::uint32_t i_ = 0;
+    const std::uint32_t* at_ = nullptr;
   };
 
-  explicit particle_range(std::uint32_t count) noexcept : count_(count) {}
-  iterator begin() const noexcept { return iterator(0); }
-  iterator end() const noexcept { return iterator(count_); }
-  std::uint32_t size() const noexcept { return count_; }
+  /// The numbers in [first, last), ascending.
+  particle_range(const std::uint32_t* first, const std::uint32_t* last) noexcept
+      : first_(first), last_(last) {}
+  iterator begin() const noexcept { return iterator(first_); }
+  iterator end() const noexcept { return iterator(last_); }
+  std::uint32_t size() const noexcept { return static_cast<std::uint32_t>(last_ - first_); }
 
  private:
-  std::uint32_t count_;
+  const std::uint32_t* first_;
+  const std::uint32_t* last_;
 };
 
 }  // namespace pebble

@@ -3,10 +3,10 @@
 // does on its ascending element indices: find the candidates of a range of elements, and the
 // order that puts them back in ascending order after the elements are renumbered.
 #include <pebble/core/index_range.hpp>
+#include <pebble/state/reorder.hpp>
 
 #include <algorithm>
 #include <cstdint>
-#include <numeric>
 #include <vector>
 
 namespace pebble::neighbor {
@@ -22,11 +22,13 @@ inline index_range candidates_within(const std::vector<std::uint32_t>& candidate
 }
 
 /// The candidates' positions in the ascending order of their new element indices
-/// new_of_old[e].
+/// new_of_old[e], leaving out the candidates whose element was dropped (state::dropped).
 inline std::vector<std::uint32_t> renumbered_order(const std::vector<std::uint32_t>& candidates,
                                                    const std::vector<std::uint32_t>& new_of_old) {
-  std::vector<std::uint32_t> order(candidates.size());
-  std::iota(order.begin(), order.end(), 0u);
+  std::vector<std::uint32_t> order;
+  order.reserve(candidates.size());
+  for (std::uint32_t k = 0; k < candidates.size(); ++k)
+    if (new_of_old[candidates[k]] != state::dropped) order.push_back(k);
   std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
     return new_of_old[candidates[a]] < new_of_old[candidates[b]];
   });

@@ -6,6 +6,7 @@
 #include <pebble/core/vec3.hpp>
 #include <pebble/neighbor/carry_history.hpp>
 #include <pebble/neighbor/cell_grid.hpp>
+#include <pebble/state/reorder.hpp>
 
 #include <algorithm>
 #include <cstddef>
@@ -93,24 +94,27 @@ class verlet_list {
   std::size_t size() const noexcept { return neighbor_.size(); }
 
   /// Renumbers the elements: element e becomes new_of_old[e] (a permutation covering at least
-  /// the listed rows). The pairs and their histories are kept, each in the row of its smaller
+  /// the listed rows; the pairs of elements renumbered to state::dropped are dropped). The pairs and their histories are kept, each in the row of its smaller
   /// new index and in ascending order, so that the next build carries them over as if the list
   /// had been built in the new numbering; a pair whose sides swap has its history mirrored
   /// (History::mirror). Allocates; meant for the rare re-sorting of bodies.
   void renumber(const std::vector<std::uint32_t>& new_of_old) {
-    const auto n = static_cast<std::uint32_t>(new_of_old.size());
+    const auto n = static_cast<std::uint32_t>(
+        std::count_if(new_of_old.begin(), new_of_old.end(),
+                      [](std::uint32_t k) { return k != state::dropped; }));
     std::vector<std::uint32_t> begin(n + 1, 0);
     const auto for_each_pair = [&](auto&& f) {
       for (std::uint32_t i = 0; i < rows(); ++i)
         for (std::uint32_t slot = row_begin_[i]; slot < row_begin_[i + 1]; ++slot) {
           const std::uint32_t a = new_of_old[i], b = new_of_old[neighbor_[slot]];
-          f(std::min(a, b), std::max(a, b), slot, a > b);
+          if (a != state::dropped && b != state::dropped)
+            f(std::min(a, b), std::max(a, b), slot, a > b);
         }
     };
     for_each_pair([&](std::uint32_t row, std::uint32_t, std::uint32_t, bool) { ++begin[row + 1]; });
     for (std::uint32_t i = 0; i < n; ++i) begin[i + 1] += begin[i];
-    std::vector<std::uint32_t> neighbor(neighbor_.size()), fill(begin.begin(), begin.end() - 1);
-    std::vector<History> history(history_.size());
+    std::vector<std::uint32_t> neighbor(begin[n]), fill(begin.begin(), begin.end() - 1);
+    std::vector<History> history(begin[n]);
     for_each_pair([&](std::uint32_t row, std::uint32_t partner, std::uint32_t slot, bool swapped) {
       const std::uint32_t k = fill[row]++;
       neighbor[k] = partner;

@@ -15,8 +15,10 @@ class periodic {
     detail::require_positive("every: interval", interval);
   }
 
+  /// Passes the simulation on as it is given: read-only, or changeable for an f that changes
+  /// the scene.
   template <class Simulation>
-  void operator()(const Simulation& sim) {
+  void operator()(Simulation& sim) {
     // Steps rarely land exactly on a multiple of the interval; allow a part in 1e6 of a step.
     const double slack = 1e-6 * sim.time_step();
     if (sim.time() + slack < next_) return;

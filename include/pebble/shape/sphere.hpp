@@ -20,8 +20,10 @@ struct sphere {
   }
   /// 4/3 pi R^3 [m^3]
   double volume() const noexcept { return 4.0 / 3.0 * std::numbers::pi * radius * radius * radius; }
-  /// m = rho 4/3 pi R^3 [kg]
-  double mass(double density) const noexcept { return density * volume(); }
+  /// m = rho 4/3 pi R^3 [kg], multiplied in this order (the benchmark baseline's)
+  double mass(double density) const noexcept {
+    return density * 4.0 / 3.0 * std::numbers::pi * radius * radius * radius;
+  }
   double bounding_radius() const noexcept { return radius; }
   /// I = 2/5 m R^2 [kg m^2]
   double moment_of_inertia(double density) const noexcept {

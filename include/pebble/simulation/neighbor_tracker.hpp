@@ -82,6 +82,16 @@ class neighbor_tracker {
     return due ? verdict::rebuild : verdict::current;
   }
 
+  /// Keeps only the bodies in the slots `kept` (ascending), carrying the histories of the
+  /// contacts between them; the lists are rebuilt before the next evaluation.
+  template <class Bodies, class Walls>
+  void keep_only(Bodies& bodies, Walls& walls, particle_numbering& numbering,
+                 const std::vector<std::uint32_t>& kept) {
+    restore(bodies, walls, numbering, kept);
+    reference_.resize(bodies.element_count());
+    stale_ = true;
+  }
+
   /// Rebuilds the lists at the current positions, first re-storing the bodies in spatial order
   /// when a sort is due at `step` (the caller must hold no load that names bodies by slot).
   /// The pair rows are found by the team's threads, and the walls' lists and the reference
@@ -155,16 +165,24 @@ class neighbor_tracker {
     for (double ri : bodies.element_radii()) largest = std::max(largest, ri);
     neighbor::cell_grid grid;  // rare: its buffers are not worth keeping between sorts
     grid.build(bodies.position, 2 * largest + skin_);
-    const std::vector<std::uint32_t>& old_of_new = grid.cell_order();
+    restore(bodies, walls, numbering, grid.cell_order());
+    last_sort_ = step;
+  }
+
+  /// Stores the bodies so that slot k holds old slot old_of_new[k] (slots left out are
+  /// dropped), with the lists' pairs, candidates and histories renumbered to match.
+  template <class Bodies, class Walls>
+  void restore(Bodies& bodies, Walls& walls, particle_numbering& numbering,
+               const std::vector<std::uint32_t>& old_of_new) {
+    const std::size_t elements = bodies.element_count();
     std::vector<std::uint32_t> element_old_of_new;
     bodies.reorder(old_of_new, element_old_of_new);
-    const std::vector<std::uint32_t> new_of_old = state::inverse(element_old_of_new);
+    const std::vector<std::uint32_t> new_of_old = state::inverse(element_old_of_new, elements);
     pairs_.renumber(new_of_old);
     walls.for_each_set([&](auto& set) {
       for (auto& candidates : set.candidates) candidates.renumber(new_of_old);
     });
     numbering.reorder(old_of_new);
-    last_sort_ = step;
   }
 
   pair_list_type pairs_;
