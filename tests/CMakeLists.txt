@@ -116,3 +116,5 @@ pebble_add_test(test_size_distribution SOURCES insert/size_distribution.cpp LABE
 pebble_add_test(test_fill SOURCES insert/fill.cpp LABELS insert)
 pebble_add_test(test_clump_fill SOURCES insert/clump_fill.cpp LABELS insert)
 pebble_add_test(test_packing SOURCES insert/packing.cpp LABELS insert)
+pebble_add_test(test_stream_and_lattice SOURCES insert/stream_and_lattice.cpp LABELS insert)
+pebble_add_test(test_measurements SOURCES observe/measurements.cpp LABELS observe)

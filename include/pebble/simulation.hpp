@@ -44,6 +44,10 @@ struct contact_view {
   particle_id particle_i;
   particle_id particle_j;  ///< `wall` for a wall contact
   double overlap;          ///< [m]
+  vec3 point;              ///< the contact point x_i + (r_i - overlap / 2) n_ij [m]
+  vec3 normal;             ///< unit normal from j (or the wall) towards i
+  double normal_force;     ///< F_n along `normal` on i, positive in compression [N]
+  vec3 tangential_force;   ///< F_t on i [N]
   bool on_wall() const noexcept { return particle_j == wall; }
 };
 
@@ -533,7 +537,7 @@ class simulation {
     double normal = 0, tangential = 0;
     const contact_law& law = pass_.contact_law();
     visit_touching([&](const detail::contact_frame& f, const pair_entry& p, const history_type& h,
-                       std::uint32_t, std::uint32_t) {
+                       const vec3&, std::uint32_t, std::uint32_t) {
       const contact::geometry g = detail::geometry_of<separate_drift>(f, 0.0);
       normal += law.normal_energy(g, p.contact);
       tangential += law.tangential_energy(g, p.contact, h.contact);
@@ -541,15 +545,19 @@ class simulation {
     return {normal, tangential};
   }
 
-  /// Calls f(contact_view) for every touching contact at the current positions.
+  /// Calls f(contact_view) for every touching contact at the current state, with its point,
+  /// normal, overlap and forces as the loads of the current state have them (histories are
+  /// read, not advanced).
   template <class F>
   void for_each_contact(F&& f) const {
-    visit_touching([&](const detail::contact_frame& frame, const pair_entry&, const history_type&,
-                       std::uint32_t i, std::uint32_t j) {
+    visit_touching([&](const detail::contact_frame& frame, const pair_entry& p,
+                       const history_type& h, const vec3& point, std::uint32_t i,
+                       std::uint32_t j) {
+      const detail::contact_loads loads = pass_.loads_at(frame, p, h, dt_);
       f(contact_view{{numbering_.particle_at(i)},
                      j == detail::contact_record::wall ? contact_view::wall
                                                        : particle_id{numbering_.particle_at(j)},
-                     frame.overlap});
+                     frame.overlap, point, -frame.normal, loads.law.normal, loads.law.tangential});
     });
   }
 

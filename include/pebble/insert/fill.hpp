@@ -10,6 +10,7 @@
 // the target was not met (a region can be full); the fill never loops for ever.
 #include <pebble/core/error.hpp>
 #include <pebble/core/materials.hpp>
+#include <pebble/core/particle_id.hpp>
 #include <pebble/core/vec3.hpp>
 #include <pebble/insert/orientations.hpp>
 #include <pebble/insert/random_stream.hpp>
@@ -44,6 +45,7 @@ struct fill_target {
 
 /// How a fill went.
 struct fill_report {
+  std::vector<particle_id> particles;  ///< the particles placed, in order
   std::size_t placed = 0;
   double mass = 0;        ///< [kg]
   double volume = 0;      ///< of the placed spheres [m^3]
@@ -140,6 +142,11 @@ struct clump_sizes {
     const double factor = d / template_diameter();
     return factor == 1 ? shape : shape.scaled(factor);
   }
+  /// The given orientation, or a random one.
+  typename orientation_for<Shape>::type turn(random_stream& random) const {
+    return orientation ? *orientation
+                       : random_orientation<typename orientation_for<Shape>::type>(random);
+  }
   /// The largest element radius any drawn clump has [m].
   double largest_element() const {
     double r = 0;
@@ -149,6 +156,66 @@ struct clump_sizes {
 };
 
 namespace fill_detail {
+
+/// Where a new particle may go: inside the region, clear of every element already in the
+/// simulation or placed since, and of every enabled wall. Owns the hash of the elements.
+template <class Simulation, class Region>
+class free_space {
+ public:
+  free_space(const Simulation& sim, const Region& region, double largest_element)
+      : sim_(sim), region_(region), placed_(2 * largest_of(sim, largest_element)) {
+    const auto& x = sim.bodies().element_positions();
+    const auto& r = sim.bodies().element_radii();
+    for (std::size_t e = 0; e < x.size(); ++e) placed_.add(x[e], r[e]);
+  }
+  /// Whether every element sphere (centre, radius) fits.
+  bool free(const std::vector<std::pair<vec3, double>>& elements) const {
+    return std::all_of(elements.begin(), elements.end(),
+                       [&](const auto& e) { return free(e.first, e.second); });
+  }
+  /// The elements are taken: later particles must keep clear of them.
+  void take(const std::vector<std::pair<vec3, double>>& elements) {
+    for (const auto& [x, r] : elements) placed_.add(x, r);
+  }
+
+ private:
+  static double largest_of(const Simulation& sim, double largest) {
+    for (const double r : sim.bodies().element_radii()) largest = std::max(largest, r);
+    return largest;
+  }
+  bool free(const vec3& centre, double radius) const {
+    if (!region_.holds(centre, radius) || placed_.overlaps(centre, radius)) return false;
+    bool clear = true;
+    sim_.for_each_wall([&](const auto& w, auto, const vec3&) {
+      clear = clear && w.signed_distance(centre) >= radius;
+    });
+    return clear;
+  }
+
+  const Simulation& sim_;
+  const Region& region_;
+  sphere_hash placed_;
+};
+
+/// The element spheres of `shape` placed at `centre` turned by `turn` (ignored for spheres).
+template <class Simulation, class Shape, class Turn>
+std::vector<std::pair<vec3, double>> element_spheres_of(const Shape& shape, const vec3& centre,
+                                                        const Turn& turn) {
+  if constexpr (Simulation::has_orientation)
+    return Simulation::bodies_type::element_spheres(shape, centre, turn);
+  else
+    return {{centre, shape.radius}};
+}
+
+/// Adds the body to the simulation; returns its handle.
+template <class Simulation, class Shape, class Turn>
+particle_id add_body(Simulation& sim, const Shape& shape, material_id mat, const vec3& centre,
+                     const Turn& turn) {
+  if constexpr (Simulation::has_orientation)
+    return sim.add(shape, mat, centre, turn);
+  else
+    return sim.add(shape, mat, centre);
+}
 
 /// The fill itself, for any shape: `draw_shape(random)` gives the next particle's shape and
 /// `turned(random)` its orientation (ignored for spheres).
@@ -167,12 +234,7 @@ fill_report fill_bodies(Simulation& sim, Region& region, material_id mat, fill_t
     throw invalid_parameter(
         pebble::detail::concat(where, ": attempts = 0; allowed range [1, inf)"));
   const double density = sim.material_registry()[mat].density;
-
-  const auto& x = sim.bodies().element_positions();
-  const auto& r = sim.bodies().element_radii();
-  for (const double ri : r) largest_element = std::max(largest_element, ri);
-  sphere_hash placed(2 * largest_element);
-  for (std::size_t e = 0; e < x.size(); ++e) placed.add(x[e], r[e]);
+  free_space<Simulation, Region> space(sim, region, largest_element);
 
   const auto met = [&](const fill_report& so_far) {
     switch (target.what) {
@@ -185,39 +247,22 @@ fill_report fill_bodies(Simulation& sim, Region& region, material_id mat, fill_t
     }
     return true;
   };
-  const auto free = [&](const vec3& centre, double radius) {
-    if (!region.holds(centre, radius) || placed.overlaps(centre, radius)) return false;
-    bool clear = true;
-    sim.for_each_wall([&](const auto& w, auto, const vec3&) {
-      clear = clear && w.signed_distance(centre) >= radius;
-    });
-    return clear;
-  };
-  using orientation_type = typename Simulation::orientation_type;
-  std::vector<std::pair<vec3, double>> elements;
   fill_report report;
   while (!met(report)) {
     const auto shape = draw_shape(random);
     bool found = false;
     vec3 centre;
-    orientation_type turn{};
+    decltype(turned(random)) turn{};
+    std::vector<std::pair<vec3, double>> elements;
     for (std::size_t a = 0; a < attempts && !found; ++a) {
       centre = region.draw(random);
-      if constexpr (Simulation::has_orientation) {
-        turn = turned(random);
-        elements = Simulation::bodies_type::element_spheres(shape, centre, turn);
-      } else {
-        elements.assign(1, {centre, shape.radius});
-      }
-      found = std::all_of(elements.begin(), elements.end(),
-                          [&](const auto& e) { return free(e.first, e.second); });
+      turn = turned(random);
+      elements = element_spheres_of<Simulation>(shape, centre, turn);
+      found = space.free(elements);
     }
     if (!found) return report;  // full: the report says how far it got
-    if constexpr (Simulation::has_orientation)
-      sim.add(shape, mat, centre, turn);
-    else
-      sim.add(shape, mat, centre);
-    for (const auto& [xe, re] : elements) placed.add(xe, re);
+    report.particles.push_back(add_body(sim, shape, mat, centre, turn));
+    space.take(elements);
     ++report.placed;
     report.volume += shape.volume();
     report.mass += density * shape.volume();
@@ -250,10 +295,7 @@ fill_report fill(Simulation& sim, Region region, const clump_sizes<Shape>& clump
   return fill_detail::fill_bodies(
       sim, region, mat, target, random, attempts, clumps.largest_element(),
       [&](random_stream& g) { return clumps.sized(clumps.sizes.draw(g)); },
-      [&](random_stream& g) {
-        return clumps.orientation ? *clumps.orientation
-                                  : random_orientation<typename orientation_for<Shape>::type>(g);
-      });
+      [&](random_stream& g) { return clumps.turn(g); });
 }
 
 }  // namespace pebble::insert

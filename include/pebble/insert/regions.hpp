@@ -1,7 +1,7 @@
 #pragma once
-// Regions that particles are inserted into (insert/fill.hpp): a box and a cylinder, each able to
-// say whether a sphere lies wholly inside, to draw a uniformly distributed point, and to give
-// its volume. Walls inside or around a region are respected by the fill itself, so a region may
+// Regions that particles are inserted into (insert/fill.hpp, insert/lattice.hpp) and measured in
+// (observe/): a box and a cylinder, each able to say whether a sphere lies wholly inside, to
+// draw a uniformly distributed point, and to give its volume and its bounding box. Walls inside or around a region are respected by the fill itself, so a region may
 // be the plain box around a vessel.
 #include <pebble/core/error.hpp>
 #include <pebble/core/vec3.hpp>
@@ -35,6 +35,7 @@ struct box_region {
     return {random.uniform(low.x(), high.x()), random.uniform(low.y(), high.y()),
             random.uniform(low.z(), high.z())};
   }
+  box_region bounding_box() const noexcept { return *this; }
 };
 
 /// The solid cylinder of `radius` about the segment from `base` along `axis` for `length` [m].
@@ -61,6 +62,13 @@ struct cylinder_region {
     const double rho = radius * std::sqrt(random.uniform());
     const double phi = 2 * 3.14159265358979323846 * random.uniform();
     return base + random.uniform(0, length) * axis + rho * (std::cos(phi) * u + std::sin(phi) * v);
+  }
+  /// The smallest axis-aligned box holding it: the end discs' extents, radius sqrt(1 - a_k^2)
+  /// along each coordinate k.
+  box_region bounding_box() const noexcept {
+    const vec3 end = base + length * axis;
+    const vec3 reach = radius * (vec3::Ones() - axis.cwiseProduct(axis)).cwiseMax(0).cwiseSqrt();
+    return {base.cwiseMin(end) - reach, base.cwiseMax(end) + reach};
   }
 };
 

@@ -67,31 +67,39 @@ class contact_pass {
     });
   }
 
-  /// Calls f(frame, pair constants, history, body_i, body_j) for every touching contact at the
-  /// current positions and velocities (body_j is contact_record::wall for a wall), without
-  /// changing any history.
+  /// Calls f(frame, pair constants, history, contact point, body_i, body_j) for every touching
+  /// contact at the current positions and velocities (body_j is contact_record::wall for a
+  /// wall), without changing any history.
   template <class Bodies, class PairList, class Walls, class F>
   void visit_touching(const Bodies& bodies, const PairList& pair_list, const Walls& walls,
                       const pair_table_type& pairs, F&& f) const {
     const index_range rows{0, static_cast<std::uint32_t>(pair_list.rows())};
     walk_pairs(
         bodies, pair_list, pairs, rows, nullptr, [](std::uint32_t) {},
-        [&](std::uint32_t slot, const contact_frame& frame, const levers_type&, const pair_entry& p,
-            std::uint32_t bi, std::uint32_t bj, vec3&,
-            vec3&) { f(frame, p, pair_list.history(slot), bi, bj); },
+        [&](std::uint32_t slot, const contact_frame& frame, const levers_type& levers,
+            const pair_entry& p, std::uint32_t bi, std::uint32_t bj, vec3&, vec3&) {
+          f(frame, p, pair_list.history(slot), bodies.position[bi] + levers.arm_i(), bi, bj);
+        },
         [](std::uint32_t, const vec3&, const vec3&) {});
     walls.for_each_set([&](const auto& set) {
       for (std::size_t w = 0; w < set.walls.size(); ++w) {
         walk_wall<false>(
             bodies, set, w, {0, static_cast<std::uint32_t>(set.candidates[w].size())}, nullptr,
             [](const history_type&) {},
-            [&](const history_type& history, const contact_frame& frame, const wall_point&,
+            [&](const history_type& history, const contact_frame& frame, const wall_point& where,
                 std::uint32_t b) {
-              f(frame, pairs(bodies.material[b], set.material[w]), history, b,
+              f(frame, pairs(bodies.material[b], set.material[w]), history, where.point, b,
                 contact_record::wall);
             });
       }
     });
+  }
+
+  /// The loads of a touching contact at the current state, its history left as it is.
+  contact_loads loads_at(const contact_frame& frame, const pair_entry& p,
+                         const history_type& history, double time_step) const noexcept {
+    history_type copy = history;
+    return resolve<false>(frame, p, copy, {time_step, 0.0});
   }
 
  private:

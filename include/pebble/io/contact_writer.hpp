@@ -1,0 +1,42 @@
+#pragma once
+// Contact snapshots: one CSV file per call, <prefix>_NNNNNN.csv, one row per touching contact at
+// the current state: the particles (j = -1 for a wall), the contact point, the unit normal
+// (from j, or the wall, towards i), the overlap, the normal force (its magnitude along the
+// normal, positive in compression; a cohesionless law's damping can make it briefly negative)
+// and the tangential force vector on i (simulation::for_each_contact).
+#include <pebble/io/numbered_files.hpp>
+
+#include <filesystem>
+#include <memory>
+
+namespace pebble::io {
+
+class contact_writer {
+ public:
+  explicit contact_writer(std::filesystem::path prefix)
+      : files_(std::make_shared<numbered_files>(std::move(prefix), "contact_writer")) {}
+
+  template <class Simulation>
+  void operator()(const Simulation& sim) {
+    std::ofstream out = files_->open_next(".csv");
+    out << "time,i,j,x,y,z,nx,ny,nz,overlap,normal_force,ft_x,ft_y,ft_z\n";
+    sim.for_each_contact([&](const auto& c) {
+      out << sim.time() << ',' << c.particle_i.index << ',';
+      if (c.on_wall())
+        out << -1;
+      else
+        out << c.particle_j.index;
+      out << ',' << c.point.x() << ',' << c.point.y() << ',' << c.point.z() << ',' << c.normal.x()
+          << ',' << c.normal.y() << ',' << c.normal.z() << ',' << c.overlap << ','
+          << c.normal_force << ',' << c.tangential_force.x() << ',' << c.tangential_force.y()
+          << ',' << c.tangential_force.z() << '\n';
+    });
+  }
+
+  std::size_t files() const noexcept { return files_->count(); }
+
+ private:
+  std::shared_ptr<numbered_files> files_;  // shared so that the writer stays copyable
+};
+
+}  // namespace pebble::io
