@@ -16,6 +16,7 @@
 #include <pebble/insert/stream.hpp>
 #include <pebble/integrate/symplectic_euler.hpp>
 #include <pebble/integrate/velocity_verlet.hpp>
+#include <pebble/io/cell_writer.hpp>
 #include <pebble/io/contact_writer.hpp>
 #include <pebble/io/csv_writer.hpp>
 #include <pebble/io/particle_writer.hpp>

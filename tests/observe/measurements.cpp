@@ -5,6 +5,7 @@
 // components, histograms, solid fraction, coordination); the normal force distribution of a
 // column at rest (forces m g, 2 m g, ...); and the per-particle and contact CSV snapshots.
 #include <pebble/clumps.hpp>
+#include <pebble/io/cell_writer.hpp>
 #include <pebble/io/contact_writer.hpp>
 #include <pebble/io/particle_writer.hpp>
 #include <pebble/observe/angle_of_repose.hpp>
@@ -150,6 +151,20 @@ TEST_CASE("sampling grids: counts, mean and spread of components, histograms, fr
   CHECK(b.particles == 1);
   CHECK(b.mean_velocity == vec3::Zero());
   CHECK(a.coordination == 0);
+  // Written per window: no gravity, no contacts, so every window sees the same cells.
+  const auto dir = std::filesystem::temp_directory_path() / "pebble_cells";
+  std::filesystem::remove_all(dir);
+  sim.time_step(1e-6);
+  io::cell_writer cells(dir / "cells",
+                        sampling_grid(cartesian_cells{{0, 0, 0}, {1, 0.01, 0.01}, {2, 1, 1}}),
+                        1e-4);
+  sim.run(2e-4, cells);
+  CHECK(cells.files() == 2);
+  const auto table = test::read_csv(dir / "cells_000001.csv");
+  REQUIRE(table.rows.size() == 2);
+  CHECK(table.column("particles") == std::vector<double>{3, 0});
+  CHECK(table.column("mean_vx")[0] == doctest::Approx(4.0 / 3.0));
+  CHECK(table.column("x") == std::vector<double>{0.25, 0.75});
 
   // Cylindrical: a sphere at radius 5 mm moving tangentially at 1 m/s (counterclockwise about
   // +z) and outward at 0.5 m/s, at angle 90 degrees from the grid's reference direction.
