@@ -47,8 +47,8 @@ TEST_CASE("removing a particle leaves the others' numbers, states and contact hi
   never->run(0.02);
   const particle_id far{1};
   const double far_mass = kept->mass(far);
-  const removed_particles out = kept->remove_particles(
-      [&](const auto&, particle_id p) { return p == far; });
+  const removed_particles out =
+      kept->remove_particles([&](const auto&, particle_id p) { return p == far; });
   CHECK(out.count == 1);
   CHECK(out.mass == far_mass);
   CHECK(kept->size() == 2);
@@ -73,7 +73,8 @@ TEST_CASE("removing a particle leaves the others' numbers, states and contact hi
     CHECK(close(kept->angular_velocity(a), never->angular_velocity(b)));
   }
   // Rolling without slip: a = 5/7 g sin(theta) along the incline after the first contact.
-  CHECK(kept->velocity({0}).x() == doctest::Approx(5.0 / 7 * g * std::sin(theta) * 0.05).epsilon(2e-3));
+  CHECK(kept->velocity({0}).x() ==
+        doctest::Approx(5.0 / 7 * g * std::sin(theta) * 0.05).epsilon(2e-3));
   // A new particle gets a new number, never a removed one's.
   CHECK(kept->add(shape::sphere{r}, m.glass, {0.3, 0.3, r}) == particle_id{3});
 }
@@ -88,8 +89,8 @@ TEST_CASE("removed clumps take their elements; the others keep theirs") {
   insert::random_stream random(3);
   const shape::clump pair("pair", {{{0, 0, 0}, 1e-3}, {{1.2e-3, 0, 0}, 0.6e-3}});
   insert::fill(sim, insert::box_region{{0, 0, 0}, {0.01, 0.01, 0.01}},
-               insert::clump_sizes<shape::clump>{pair, insert::size_distribution::single(
-                                                           std::cbrt(6 * pair.volume() / M_PI))},
+               insert::clump_sizes<shape::clump>{
+                   pair, insert::size_distribution::single(std::cbrt(6 * pair.volume() / M_PI))},
                m.glass, insert::fill_target::count(40), random);
   sim.run(2e-3);
   using elements = std::vector<std::pair<vec3, double>>;
@@ -103,7 +104,8 @@ TEST_CASE("removed clumps take their elements; the others keep theirs") {
   };
   std::map<std::uint32_t, elements> before;
   for (const particle_id p : sim.particles()) before[p.index] = elements_of(p);
-  const auto out = sim.remove_particles([](const auto&, particle_id p) { return p.index % 3 == 0; });
+  const auto out =
+      sim.remove_particles([](const auto&, particle_id p) { return p.index % 3 == 0; });
   CHECK(out.count == 14);
   CHECK(sim.size() == 26);
   CHECK(sim.bodies().element_positions().size() == 52);
@@ -171,8 +173,8 @@ TEST_CASE("at(t, action) opens a gate at t; the sphere then falls freely") {
   sim.gravity({0, 0, -g});
   const double dt = 2e-6, r = 1e-3;
   sim.time_step(dt);
-  const auto gate = sim.add_wall(wall::disc{.centre = {0, 0, 0}, .normal = {0, 0, 1}, .radius = 0.01},
-                                 m.steel);
+  const auto gate =
+      sim.add_wall(wall::disc{.centre = {0, 0, 0}, .normal = {0, 0, 1}, .radius = 0.01}, m.steel);
   const particle_id p = sim.add(shape::sphere{r}, m.glass, {0, 0, r});
   double opened_at = -1;
   auto open = at(0.05, [&](auto& s) {

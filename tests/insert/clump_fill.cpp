@@ -8,10 +8,12 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <numbers>
 #include <support/bundle.hpp>
 #include <support/errors.hpp>
 #include <support/scenes.hpp>
+#include <support/vtk_read.hpp>
 #include <vector>
 
 namespace {
@@ -57,7 +59,8 @@ TEST_CASE("a scaled clump has the mass properties of its scaled elements") {
   const shape::clump fresh("fresh", scaled_elements);
   CHECK(big.volume() == doctest::Approx(fresh.volume()).epsilon(2e-5));
   for (int k = 0; k < 3; ++k)
-    CHECK(big.principal_inertia()[k] == doctest::Approx(fresh.principal_inertia()[k]).epsilon(5e-5));
+    CHECK(big.principal_inertia()[k] ==
+          doctest::Approx(fresh.principal_inertia()[k]).epsilon(5e-5));
   CHECK((big.centroid() - fresh.centroid()).norm() < 1e-5 * 1.2e-3 * s);
   for (std::size_t k = 0; k < 2; ++k)
     CHECK((big.elements()[k].centre - fresh.elements()[k].centre).norm() < 1e-9);
@@ -77,10 +80,12 @@ TEST_CASE("a scaled clump has the mass properties of its scaled elements") {
   const auto rod3 = rod.scaled(3);
   CHECK(rod3.volume() == doctest::Approx(27 * rod.volume()).epsilon(1e-14));
   CHECK(rod3.axial_inertia() == doctest::Approx(243 * rod.axial_inertia()).epsilon(1e-14));
-  CHECK(rod3.transverse_inertia() == doctest::Approx(243 * rod.transverse_inertia()).epsilon(1e-14));
+  CHECK(rod3.transverse_inertia() ==
+        doctest::Approx(243 * rod.transverse_inertia()).epsilon(1e-14));
   const shape::axisymmetric_clump rod_fresh("rod", {{0, 3e-3}, {4.5e-3, 3e-3}});
   CHECK(rod3.volume() == doctest::Approx(rod_fresh.volume()).epsilon(1e-12));
-  CHECK(rod3.transverse_inertia() == doctest::Approx(rod_fresh.transverse_inertia()).epsilon(1e-12));
+  CHECK(rod3.transverse_inertia() ==
+        doctest::Approx(rod_fresh.transverse_inertia()).epsilon(1e-12));
   for (std::size_t k = 0; k < 2; ++k)
     CHECK(rod3.elements()[k].offset ==
           doctest::Approx(rod_fresh.elements()[k].offset).epsilon(1e-12));
@@ -128,8 +133,8 @@ TEST_CASE("axisymmetric clumps fill a cylinder; a given orientation is kept; bou
   insert::random_stream random(9);
   const insert::cylinder_region can{{0, 0, 0}, {0, 0, 1}, 0.01, 0.02};
   const vec3 up = vec3::UnitZ();
-  const insert::clump_sizes<shape::axisymmetric_clump> sizes{
-      rod, size_distribution::single(4e-3), insert::clump_diameter::bounding, up};
+  const insert::clump_sizes<shape::axisymmetric_clump> sizes{rod, size_distribution::single(4e-3),
+                                                             insert::clump_diameter::bounding, up};
   // Centres 1 mm either side of the centroid, radius 1 mm: the template's bounding diameter is
   // 4 mm, so the copies are the template itself.
   CHECK(sizes.template_diameter() == doctest::Approx(4e-3).epsilon(1e-12));
@@ -144,4 +149,34 @@ TEST_CASE("axisymmetric clumps fill a cylinder; a given orientation is kept; bou
   const auto& r = sim.bodies().element_radii();
   for (std::size_t e = 0; e < x.size(); ++e) CHECK(can.holds(x[e], r[e]));
   CHECK(sim.bodies().types.size() == 1);  // one template, one type
+}
+
+TEST_CASE("the VTK frames of clumps carry each element's body type, axis and orientation") {
+  const test::glass_and_wall m;
+  simulation<test::shaped<shape::clump>> sim(m.mats);
+  insert::random_stream random(2);
+  const shape::clump& c = pair_clump();
+  insert::fill(sim, insert::box_region{{0, 0, 0}, {0.01, 0.01, 0.01}},
+               insert::clump_sizes<shape::clump>{c, size_distribution::uniform(2e-3, 3e-3)},
+               m.glass, fill_target::count(5), random);
+  const auto dir = std::filesystem::temp_directory_path() / "pebble_clump_vtk";
+  std::filesystem::remove_all(dir);
+  io::vtk_writer write(dir / "clumps");
+  write(sim);
+  const std::string frame = test::slurp(dir / "clumps_000000.vtp");
+  const auto axis = test::data_array(frame, "axis"), type = test::data_array(frame, "clump_type"),
+             q = test::data_array(frame, "orientation");
+  REQUIRE(type.size() == 10);
+  REQUIRE(axis.size() == 30);
+  REQUIRE(q.size() == 40);
+  const auto& b = sim.bodies();
+  for (std::uint32_t e = 0; e < 10; ++e) {
+    const std::uint32_t body = b.body_of(e);
+    const vec3 expected = b.orientation[body] * vec3::UnitX();
+    for (int k = 0; k < 3; ++k)
+      CHECK(axis[3 * e + k] == doctest::Approx(expected[k]).epsilon(1e-9));
+    CHECK(type[e] == b.classes[b.body_class[body]].type);
+    CHECK(q[4 * e] == doctest::Approx(b.orientation[body].w()).epsilon(1e-9));
+  }
+  CHECK(b.types.size() == 5);  // every scaled copy its own type
 }

@@ -30,7 +30,8 @@ TEST_CASE("a simple cubic lattice has phi = pi/6 in boxes of whole cells, cut or
   CHECK(whole.bodies == 125);  // the spheres touching the faces from outside count nothing
   // ... and cells with the spheres' centres at their corners (every sphere cut into eighths,
   // quarters or halves).
-  const auto cut = packing_in(sim, insert::box_region{vec3::Constant(2 * a), vec3::Constant(7 * a)});
+  const auto cut =
+      packing_in(sim, insert::box_region{vec3::Constant(2 * a), vec3::Constant(7 * a)});
   CHECK(cut.fraction() == doctest::Approx(std::numbers::pi / 6).epsilon(2e-3));
   CHECK(cut.void_ratio() == doctest::Approx(6 / std::numbers::pi - 1).epsilon(5e-3));
   CHECK(cut.bodies == 216);  // 6^3 centres on or inside the box

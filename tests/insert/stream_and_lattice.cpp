@@ -30,9 +30,8 @@ TEST_CASE("a stream inserts at its rate, by count and by mass, between its start
                           insert::stream_rate::count(2000), 1, down,
                           {.start = 0.01, .stop = 0.04, .interval = 50});
   insert::stream by_mass(insert::box_region{{0.1, 0, 0}, {0.15, 0.05, 0.05}},
-                         size_distribution::single(2e-3), m.glass,
-                         insert::stream_rate::mass(1e-3), 2, vec3::Zero(),
-                         {.start = 0, .interval = 10});
+                         size_distribution::single(2e-3), m.glass, insert::stream_rate::mass(1e-3),
+                         2, vec3::Zero(), {.start = 0, .interval = 10});
   sim.run(0.03, by_count, by_mass);
   // 2000/s for 0.02 s, inserted every 50 steps (0.5 ms): the total lags by less than one batch.
   const double due = 2000 * 0.02;
@@ -102,8 +101,8 @@ TEST_CASE("lattice fills: fcc and simple cubic densities, no overlaps, inside th
     for (const particle_id a : sim.particles())
       for (const particle_id b : sim.particles())
         if (a < b)
-          gap = std::min(gap, (sim.position(a) - sim.position(b)).norm() - sim.radius(a) -
-                                  sim.radius(b));
+          gap = std::min(
+              gap, (sim.position(a) - sim.position(b)).norm() - sim.radius(a) - sim.radius(b));
     CHECK(gap > 0);
   }
 }

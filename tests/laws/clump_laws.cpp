@@ -8,8 +8,8 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
-#include <support/policy_product.hpp>
 #include <support/ledger_run.hpp>
+#include <support/policy_product.hpp>
 #include <support/scenes.hpp>
 
 namespace {
@@ -76,10 +76,11 @@ TEST_CASE_TEMPLATE_DEFINE("clumps: pair loads are equal and opposite and balance
     if (observe(sim).particle_contacts == 0) continue;
     ++touching;
     CHECK((sim.force({0}) + sim.force({1})).norm() == 0.0);
-    const vec3 balance = sim.torque({0}) + sim.torque({1}) + sim.position({0}).cross(sim.force({0})) +
+    const vec3 balance = sim.torque({0}) + sim.torque({1}) +
+                         sim.position({0}).cross(sim.force({0})) +
                          sim.position({1}).cross(sim.force({1}));
     const double scale = sim.torque({0}).norm() + sim.torque({1}).norm() + 1e-30;
-    if constexpr (!std::is_same_v<typename Cfg::rolling, rolling::rvd>)
+    if constexpr (rolling::conserves_angular_momentum<typename Cfg::rolling>)
       CHECK(balance.norm() <= 1e-10 * scale);
   }
   REQUIRE(touching > 20);

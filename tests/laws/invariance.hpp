@@ -81,8 +81,8 @@ void check_pair_symmetry() {
                             sim.position(run.a).cross(sim.force(run.a)) +
                             sim.position(run.b).cross(sim.force(run.b));
   const double torque_scale = sim.torque(run.a).norm() + sim.torque(run.b).norm();
-  if constexpr (std::is_same_v<typename Cfg::rolling, rolling::rvd>)
-    CHECK(spin_balance.norm() > 1e-6 * torque_scale);  // RVD gives both bodies the same torque
+  if constexpr (!rolling::conserves_angular_momentum<typename Cfg::rolling>)
+    CHECK(spin_balance.norm() > 1e-6 * torque_scale);  // RVD, EDEM's standard: not balanced
   else
     CHECK(spin_balance.norm() <= 1e-12 * torque_scale);
 }

@@ -62,9 +62,9 @@ TEST_CASE("the angle of a surface built at 30 degrees, along two directions, wit
   CHECK(x.bins == 11);
   // Measured on the other flank (negative positions), the slope rises.
   const repose_angle back = surface_angle(
-      sim, surface_profile<insert::box_region>{{{-1, -0.002, -1}, {1, 0.002, 1}},
-                                               vec3::UnitX(), vec3::UnitZ(), -0.029, -0.007,
-                                               0.002});
+      sim,
+      surface_profile<insert::box_region>{
+          {{-1, -0.002, -1}, {1, 0.002, 1}}, vec3::UnitX(), vec3::UnitZ(), -0.029, -0.007, 0.002});
   CHECK(back.slope > 0);
   CHECK(back.degrees == doctest::Approx(30).epsilon(1e-9));
 
@@ -79,30 +79,30 @@ TEST_CASE("the angle of a surface built at 30 degrees, along two directions, wit
     rough.add(shape::sphere{r}, m.glass, {x0, 0, top - r});
   }
   const repose_angle noisy = surface_angle(
-      rough, surface_profile<insert::box_region>{{{-1, -1, -1}, {1, 1, 1}}, vec3::UnitX(),
-                                                 vec3::UnitZ(), 0.0, 0.040, 0.002});
+      rough, surface_profile<insert::box_region>{
+                 {{-1, -1, -1}, {1, 1, 1}}, vec3::UnitX(), vec3::UnitZ(), 0.0, 0.040, 0.002});
   double mean = 0, spread = 0;
   for (int i = 0; i < 20; ++i) mean += (2e-3 * i + 1e-3) / 20;
   for (int i = 0; i < 20; ++i) spread += std::pow(2e-3 * i + 1e-3 - mean, 2);
   // The alternation is not orthogonal to the line exactly; the residuals are h/2 to a part in
   // 20, so the error estimate holds to 10 %.
   const double sigma_b = 0.5 * h * std::sqrt(20.0 / 18.0 / spread);
-  CHECK(noisy.uncertainty ==
-        doctest::Approx(sigma_b / (1 + slope * slope) / degree).epsilon(0.1));
+  CHECK(noisy.uncertainty == doctest::Approx(sigma_b / (1 + slope * slope) / degree).epsilon(0.1));
   CHECK(noisy.degrees == doctest::Approx(30).epsilon(0.02));
   CHECK(test::contains(
       test::message_of([&] {
-        surface_angle(rough, surface_profile<insert::box_region>{
-                                 {{-1, -1, -1}, {1, 1, 1}}, vec3::UnitZ(), vec3::UnitZ(), 0, 1,
-                                 0.002});
+        surface_angle(rough,
+                      surface_profile<insert::box_region>{
+                          {{-1, -1, -1}, {1, 1, 1}}, vec3::UnitZ(), vec3::UnitZ(), 0, 1, 0.002});
       }),
       "along must be horizontal"));
-  CHECK(test::contains(test::message_of([&] {
-                         surface_angle(rough, surface_profile<insert::box_region>{
-                                                  {{-1, -1, -1}, {1, 1, 1}}, vec3::UnitX(),
-                                                  vec3::UnitZ(), 0.5, 0.6, 0.002});
-                       }),
-                       "0 bins hold particles; at least 3"));
+  CHECK(test::contains(
+      test::message_of([&] {
+        surface_angle(
+            rough, surface_profile<insert::box_region>{
+                       {{-1, -1, -1}, {1, 1, 1}}, vec3::UnitX(), vec3::UnitZ(), 0.5, 0.6, 0.002});
+      }),
+      "0 bins hold particles; at least 3"));
 }
 
 TEST_CASE("residence times of particles crossing a region at known speeds") {
@@ -155,9 +155,8 @@ TEST_CASE("sampling grids: counts, mean and spread of components, histograms, fr
   const auto dir = std::filesystem::temp_directory_path() / "pebble_cells";
   std::filesystem::remove_all(dir);
   sim.time_step(1e-6);
-  io::cell_writer cells(dir / "cells",
-                        sampling_grid(cartesian_cells{{0, 0, 0}, {1, 0.01, 0.01}, {2, 1, 1}}),
-                        1e-4);
+  io::cell_writer cells(
+      dir / "cells", sampling_grid(cartesian_cells{{0, 0, 0}, {1, 0.01, 0.01}, {2, 1, 1}}), 1e-4);
   sim.run(2e-4, cells);
   CHECK(cells.files() == 2);
   const auto table = test::read_csv(dir / "cells_000001.csv");
@@ -172,8 +171,7 @@ TEST_CASE("sampling grids: counts, mean and spread of components, histograms, fr
   cylindrical_cells layout{{0, 0, 0}, {0, 0, 1}, 0.01, 0.01, {2, 4, 1}};
   sampling_grid spin(layout);
   layout.prepare("test");  // the reference direction is any_perpendicular(axis)
-  const vec3 e_u = wall::detail::any_perpendicular(vec3::UnitZ()),
-             e_w = vec3::UnitZ().cross(e_u);
+  const vec3 e_u = wall::detail::any_perpendicular(vec3::UnitZ()), e_w = vec3::UnitZ().cross(e_u);
   const vec3 at = 0.0075 * (std::cos(1.0) * e_u + std::sin(1.0) * e_w);  // ring 1, sector 0
   const vec3 e_r = at.normalized(), e_t = vec3::UnitZ().cross(e_r);
   turning.add(shape::sphere{r}, m.glass, at + vec3(0, 0, 0.005), 0.5 * e_r + 1.0 * e_t);

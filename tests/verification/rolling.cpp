@@ -2,7 +2,10 @@
 // slip (PHYSICS.md): with a torque M opposing the rolling, (m + I/R^2) dv/dt = -M/R.
 //  constant torque, M = mu_r R m g: deceleration 5/7 mu_r g, stop after 7 v0^2/(10 mu_r g)
 //    in 7 v0/(5 mu_r g); on an incline it holds while tan(theta) <= mu_r.
-//  RVD on a wall contact is the same torque.
+//  RVD on a wall contact is the same torque, and so is EDEM's standard rolling friction (the
+//    sphere's own spin is its rolling); a rolling friction given as a length eta is mu_r = eta/R.
+//  EDEM's standard model resists each body's own spin, RVD the sum of the spins: two spheres
+//    turning against each other are braked by the first and not by the second.
 //  viscous, M = mu_r m g R^2 w: v = v0 exp(-5/7 mu_r g t).
 #include <pebble/pebble.hpp>
 
@@ -21,13 +24,18 @@ constexpr double g = 9.81, r = 0.005, density = 2500;
 struct rolling_scene {
   materials mats;
   material_id glass, floor;
-  explicit rolling_scene(double rolling_friction) {
+  /// mu_r as a coefficient, or as the length mu_r r of the sphere's radius.
+  explicit rolling_scene(double rolling_friction, bool as_length = false) {
     glass = mats.add({.density = density, .shear_modulus = 8.31e7, .poisson_ratio = 0.3});
     floor = mats.add({.density = 7800, .young_modulus = 2.1e11, .poisson_ratio = 0.3});
-    mats.pair(glass, glass,
-              {.restitution = 0.5, .friction = 0.5, .rolling_friction = rolling_friction});
-    mats.pair(glass, floor,
-              {.restitution = 0.5, .friction = 0.5, .rolling_friction = rolling_friction});
+    const pair_parameters p =
+        as_length ? pair_parameters{.restitution = 0.5,
+                                    .friction = 0.5,
+                                    .rolling_friction_length = rolling_friction * r}
+                  : pair_parameters{
+                        .restitution = 0.5, .friction = 0.5, .rolling_friction = rolling_friction};
+    mats.pair(glass, glass, p);
+    mats.pair(glass, floor, p);
   }
 };
 
@@ -54,9 +62,9 @@ simulation<test::bundle<contact::hertz_mindlin, Rolling>> rolling_sphere(const r
 }
 
 template <class Rolling>
-void check_stopping(double mu_r) {
+void check_stopping(double mu_r, bool as_length = false) {
   const double v0 = 0.3;
-  const rolling_scene s(mu_r);
+  const rolling_scene s(mu_r, as_length);
   auto sim = rolling_sphere<Rolling>(s, vec3::UnitZ(), v0);
   const double x0 = sim.position({0}).x();
   double stop_time = -1;
@@ -80,6 +88,65 @@ TEST_CASE("constant torque: a rolling sphere stops after 7 v0^2 / (10 mu_r g)") 
 
 TEST_CASE("RVD on a wall contact: the same stopping distance as the constant torque") {
   check_stopping<rolling::rvd>(0.05);
+}
+
+TEST_CASE("EDEM's standard rolling friction on a plane: the constant torque's stopping distance") {
+  check_stopping<rolling::edem_standard>(0.05);
+}
+
+TEST_CASE("a rolling friction given as a length eta acts as mu_r = eta / R") {
+  check_stopping<rolling::constant_torque>(0.05, true);
+  check_stopping<rolling::rvd>(0.05, true);
+  check_stopping<rolling::edem_standard>(0.05, true);
+}
+
+TEST_CASE("EDEM's standard model brakes each body's own spin; RVD the sum of the spins") {
+  // Two spheres touching along x, turning about y against each other at 3 and -3 rad/s: their
+  // surfaces roll over each other at the contact without relative rolling of the pair's sum.
+  rolling::geometry g{};
+  g.normal = vec3::UnitX();
+  g.angular_velocity_i = vec3(0, 3, 0);
+  g.angular_velocity_j = vec3(0, -3, 0);
+  g.normal_force = 2;
+  g.effective_radius = 0.5e-3;
+  g.arm_length_i = 1e-3;
+  g.arm_length_j = 2e-3;
+  g.time_step = 1e-6;
+  const rolling::friction_coefficients c{0.1, 0};
+  rolling::no_history h;
+  const rolling::torque edem = rolling::edem_standard{}.evaluate(g, c, h);
+  CHECK((edem.on_i - vec3(0, -0.1 * 1e-3 * 2, 0)).norm() < 1e-15);
+  CHECK((edem.on_j - vec3(0, 0.1 * 2e-3 * 2, 0)).norm() < 1e-15);
+  const rolling::torque sum = rolling::rvd{}.evaluate(g, c, h);
+  CHECK(sum.on_i == vec3::Zero());
+  // A length replaces mu_r R: the same torque for either arm.
+  const rolling::torque length = rolling::edem_standard{}.evaluate(g, {0, 1e-4}, h);
+  CHECK(length.on_i.norm() == doctest::Approx(2e-4));
+  CHECK(length.on_j.norm() == doctest::Approx(2e-4));
+  // At a wall (arm_length_j = 0) the wall receives nothing.
+  g.arm_length_j = 0;
+  CHECK(rolling::edem_standard{}.evaluate(g, c, h).on_j == vec3::Zero());
+}
+
+TEST_CASE("rolling friction as a length is refused where it has no meaning") {
+  materials mats;
+  const auto a = mats.add({.density = density, .shear_modulus = 8.31e7, .poisson_ratio = 0.3});
+  std::string message;
+  try {
+    mats.pair(a, a, {.restitution = 0.5, .rolling_friction = 0.1, .rolling_friction_length = 1e-4});
+  } catch (const invalid_parameter& e) {
+    message = e.what();
+  }
+  CHECK(message.find("are both set; give the rolling friction either as a coefficient or as a "
+                     "length") != std::string::npos);
+  mats.pair(a, a, {.restitution = 0.5, .rolling_friction_length = 1e-4});
+  message.clear();
+  try {
+    simulation<test::bundle<contact::hertz_mindlin, rolling::viscous>> sim(mats);
+  } catch (const invalid_parameter& e) {
+    message = e.what();
+  }
+  CHECK(message.find("rolling::viscous: rolling_friction_length = 0.0001 m") != std::string::npos);
 }
 
 TEST_CASE("viscous rolling: the speed decays as exp(-5/7 mu_r g t)") {

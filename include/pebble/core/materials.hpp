@@ -28,6 +28,10 @@ struct pair_parameters {
   double restitution = 0;
   double friction = 0;          ///< sliding (Coulomb) friction coefficient mu_s, in [0, inf)
   double rolling_friction = 0;  ///< mu_r, in [0, inf); its unit is the rolling model's (docs)
+  /// The rolling friction as a length eta [m], in [0, inf), in place of mu_r R (Zhou et al.
+  /// 2002, EDEM and the Santos paper give it in mm): the torque's lever is then eta whatever
+  /// the radius. At most one of rolling_friction and rolling_friction_length is non-zero.
+  double rolling_friction_length = 0;
 };
 
 struct material_id {
@@ -92,6 +96,13 @@ class materials {
                              detail::bound::closed);
     detail::require_non_negative(at + ".friction", p.friction);
     detail::require_non_negative(at + ".rolling_friction", p.rolling_friction);
+    detail::require_non_negative(at + ".rolling_friction_length", p.rolling_friction_length);
+    if (p.rolling_friction > 0 && p.rolling_friction_length > 0)
+      throw invalid_parameter(
+          detail::concat(at, ": rolling_friction = ", p.rolling_friction,
+                         " and rolling_friction_length = ", p.rolling_friction_length,
+                         " m are both set; give the rolling friction either as a "
+                         "coefficient or as a length (the other 0)"));
     pairs_[a.index * size() + b.index] = p;
     pairs_[b.index * size() + a.index] = p;
   }

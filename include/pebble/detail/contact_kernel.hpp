@@ -2,8 +2,8 @@
 // The arithmetic shared by element-element and element-wall contacts: from the contact frame and
 // the relative motion to the loads, through the chosen contact law and rolling model.
 #include <pebble/contact/geometry.hpp>
-#include <pebble/core/pair_table.hpp>
 #include <pebble/core/contact_history.hpp>
+#include <pebble/core/pair_table.hpp>
 #include <pebble/rolling/geometry.hpp>
 
 namespace pebble::detail {
@@ -23,6 +23,9 @@ struct contact_frame {
   vec3 drift_angular_velocity_i;
   vec3 drift_angular_velocity_j;
   double inverse_inertia_sum;  ///< 1/I_i + 1/I_j about the rolling axis
+  /// Centre-to-contact distances, set only for rolling models that read them
+  double arm_length_i;
+  double arm_length_j;
 };
 
 /// The time step, and the step by which the contact histories advance: equal in a step, zero
@@ -77,7 +80,9 @@ inline contact_loads resolve_contact(const Contact& law, const Rolling& rolling_
                                SeparateDrift ? f.drift_angular_velocity_i : f.angular_velocity_i,
                                SeparateDrift ? f.drift_angular_velocity_j : f.angular_velocity_j,
                                step.time_step,
-                               step.history_step};
+                               step.history_step,
+                               f.arm_length_i,
+                               f.arm_length_j};
     loads.rolling = rolling_model.evaluate(rg, p.rolling, history.rolling);
   }
   return loads;

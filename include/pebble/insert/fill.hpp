@@ -133,9 +133,8 @@ struct clump_sizes {
 
   /// The template's own diameter of the chosen kind [m].
   double template_diameter() const {
-    return diameter == clump_diameter::bounding
-               ? 2 * shape.bounding_radius()
-               : std::cbrt(6 * shape.volume() / std::numbers::pi);
+    return diameter == clump_diameter::bounding ? 2 * shape.bounding_radius()
+                                                : std::cbrt(6 * shape.volume() / std::numbers::pi);
   }
   /// The template scaled to diameter d (the template itself at its own diameter).
   Shape sized(double d) const {
@@ -287,9 +286,8 @@ fill_report fill(Simulation& sim, Region region, const size_distribution& sizes,
 /// Fills `region` of `sim` with clumps of material `mat` scaled and turned as `clumps` says; see
 /// the header comment.
 template <class Simulation, class Region, class Shape>
-fill_report fill(Simulation& sim, Region region, const clump_sizes<Shape>& clumps,
-                 material_id mat, fill_target target, random_stream& random,
-                 std::size_t attempts = 1000) {
+fill_report fill(Simulation& sim, Region region, const clump_sizes<Shape>& clumps, material_id mat,
+                 fill_target target, random_stream& random, std::size_t attempts = 1000) {
   static_assert(std::is_same_v<typename Simulation::shape_type, Shape>,
                 "the clumps must be of the simulation's shape");
   return fill_detail::fill_bodies(

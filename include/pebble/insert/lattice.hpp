@@ -18,14 +18,15 @@
 namespace pebble::insert {
 
 enum class lattice_kind {
-  simple_cubic,      ///< sites on a cube of edge a = spacing
-  face_centred_cubic ///< cubes of edge sqrt(2) spacing with their face centres: nearest sites one spacing apart
+  simple_cubic,       ///< sites on a cube of edge a = spacing
+  face_centred_cubic  ///< cubes of edge sqrt(2) spacing with their face centres: nearest sites one
+                      ///< spacing apart
 };
 
 struct lattice_options {
   lattice_kind kind = lattice_kind::face_centred_cubic;
-  double gap = 0.01;          ///< between the largest particles, as a fraction of their diameter
-  std::size_t limit = 0;      ///< at most this many particles (0: as many as fit)
+  double gap = 0.01;      ///< between the largest particles, as a fraction of their diameter
+  std::size_t limit = 0;  ///< at most this many particles (0: as many as fit)
 };
 
 namespace fill_detail {
@@ -42,7 +43,8 @@ fill_report fill_lattice(Simulation& sim, Region& region, material_id mat, latti
   const double spacing = site_distance * (1 + options.gap);
   const bool fcc = options.kind == lattice_kind::face_centred_cubic;
   const double edge = fcc ? std::sqrt(2.0) * spacing : spacing;
-  static constexpr double fcc_basis[4][3] = {{0, 0, 0}, {0.5, 0.5, 0}, {0.5, 0, 0.5}, {0, 0.5, 0.5}};
+  static constexpr double fcc_basis[4][3] = {
+      {0, 0, 0}, {0.5, 0.5, 0}, {0.5, 0, 0.5}, {0, 0.5, 0.5}};
   const int basis = fcc ? 4 : 1;
   const box_region bounds = region.bounding_box();
   const vec3 origin = bounds.low + vec3::Constant(0.5 * site_distance);

@@ -1,8 +1,9 @@
 #pragma once
 // Regions that particles are inserted into (insert/fill.hpp, insert/lattice.hpp) and measured in
 // (observe/): a box and a cylinder, each able to say whether a sphere lies wholly inside, to
-// draw a uniformly distributed point, and to give its volume and its bounding box. Walls inside or around a region are respected by the fill itself, so a region may
-// be the plain box around a vessel.
+// draw a uniformly distributed point, and to give its volume and its bounding box. Walls inside or
+// around a region are respected by the fill itself, so a region may be the plain box around a
+// vessel.
 #include <pebble/core/error.hpp>
 #include <pebble/core/vec3.hpp>
 #include <pebble/insert/random_stream.hpp>

@@ -46,9 +46,8 @@ struct inside {
 template <class Simulation, class Criterion>
 removed_particles remove_where(Simulation& sim, Criterion criterion) {
   criterion.prepare("remove_where: criterion");
-  return sim.remove_particles([&](const Simulation& s, particle_id p) {
-    return criterion.removes(s.position(p));
-  });
+  return sim.remove_particles(
+      [&](const Simulation& s, particle_id p) { return criterion.removes(s.position(p)); });
 }
 
 /// An observer for run/run_until removing, every `interval` steps, the particles whose centres
@@ -64,9 +63,8 @@ class sink {
   template <class Simulation>
   void operator()(Simulation& sim) {
     if (sim.steps() % interval_ != 0) return;
-    removed_ += sim.remove_particles([&](const Simulation& s, particle_id p) {
-      return criterion_.removes(s.position(p));
-    });
+    removed_ += sim.remove_particles(
+        [&](const Simulation& s, particle_id p) { return criterion_.removes(s.position(p)); });
   }
   const removed_particles& removed() const noexcept { return removed_; }
 

@@ -25,23 +25,25 @@ struct stream_rate {
   enum class kind { count, mass } what = kind::count;
   double amount = 0;
   static stream_rate count(double per_second) { return {kind::count, per_second}; }
-  static stream_rate mass(double kilograms_per_second) { return {kind::mass, kilograms_per_second}; }
+  static stream_rate mass(double kilograms_per_second) {
+    return {kind::mass, kilograms_per_second};
+  }
 };
 
 /// When and how a stream inserts.
 struct stream_schedule {
   double start = 0;                                       ///< [s]
   double stop = std::numeric_limits<double>::infinity();  ///< [s]
-  std::uint64_t interval = 100;  ///< steps between insertions, in [1, inf)
-  std::size_t attempts = 1000;   ///< per particle, as for fill
+  std::uint64_t interval = 100;                           ///< steps between insertions, in [1, inf)
+  std::size_t attempts = 1000;                            ///< per particle, as for fill
 };
 
 /// The observer; Particles is a size_distribution (spheres) or a clump_sizes<Shape>.
 template <class Particles, class Region>
 class stream {
  public:
-  stream(Region region, Particles particles, material_id mat, stream_rate rate,
-         std::uint64_t seed, vec3 velocity = vec3::Zero(), stream_schedule schedule = {})
+  stream(Region region, Particles particles, material_id mat, stream_rate rate, std::uint64_t seed,
+         vec3 velocity = vec3::Zero(), stream_schedule schedule = {})
       : region_(std::move(region)),
         particles_(std::move(particles)),
         material_(mat),
@@ -67,10 +69,10 @@ class stream {
     if (sim.steps() % schedule_.interval != 0) return;
     const double t = std::min(sim.time(), schedule_.stop);
     if (t < schedule_.start) return;
-    const double due = rate_.amount * (t - schedule_.start) -
-                       (rate_.what == stream_rate::kind::count
-                            ? static_cast<double>(inserted_.placed)
-                            : inserted_.mass);
+    const double due =
+        rate_.amount * (t - schedule_.start) - (rate_.what == stream_rate::kind::count
+                                                    ? static_cast<double>(inserted_.placed)
+                                                    : inserted_.mass);
     if (rate_.what == stream_rate::kind::count ? due < 1 : !(due > 0)) return;
     const fill_target target = rate_.what == stream_rate::kind::count
                                    ? fill_target::count(static_cast<std::size_t>(due))

@@ -27,9 +27,9 @@ class contact_writer {
       else
         out << c.particle_j.index;
       out << ',' << c.point.x() << ',' << c.point.y() << ',' << c.point.z() << ',' << c.normal.x()
-          << ',' << c.normal.y() << ',' << c.normal.z() << ',' << c.overlap << ','
-          << c.normal_force << ',' << c.tangential_force.x() << ',' << c.tangential_force.y()
-          << ',' << c.tangential_force.z() << '\n';
+          << ',' << c.normal.y() << ',' << c.normal.z() << ',' << c.overlap << ',' << c.normal_force
+          << ',' << c.tangential_force.x() << ',' << c.tangential_force.y() << ','
+          << c.tangential_force.z() << '\n';
     });
   }
 

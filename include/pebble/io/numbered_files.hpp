@@ -18,8 +18,8 @@ class numbered_files {
   numbered_files(std::filesystem::path prefix, std::string_view what)
       : prefix_(std::move(prefix)), what_(what) {
     if (prefix_.filename().empty())
-      throw invalid_parameter(pebble::detail::concat(what_, ": prefix '", prefix_.string(),
-                                                     "' has no file name part"));
+      throw invalid_parameter(
+          pebble::detail::concat(what_, ": prefix '", prefix_.string(), "' has no file name part"));
   }
 
   /// The path of file `index` with `extension` (".csv"), optionally with a part name between

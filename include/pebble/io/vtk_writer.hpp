@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -88,7 +89,40 @@ class vtk_writer {
     body_field("velocity", b.velocity);
     body_field("angular_velocity", spin);
     body_field("force", b.force);
+    if constexpr (Simulation::has_orientation) write_orientations(out, b);
     out << "</PointData>\n</Piece>\n</PolyData>\n</VTKFile>\n";
+  }
+
+  /// For clumps, per element: the body's clump type (its index among the stored types) and its
+  /// axis, the symmetry axis of an axisymmetric clump or the body-frame x axis (the principal
+  /// axis of least inertia) of a general one, with the whole quaternion (w, x, y, z) for the
+  /// latter: ParaView's Glyph filter orients arrows or ellipsoids by "axis".
+  template <class Bodies>
+  static void write_orientations(std::ofstream& out, const Bodies& b) {
+    const std::size_t n = b.element_count();
+    out << "<DataArray type=\"Int64\" Name=\"clump_type\" format=\"ascii\">\n";
+    for (std::size_t e = 0; e < n; ++e)
+      out << b.classes[b.body_class[b.body_of(static_cast<std::uint32_t>(e))]].type << '\n';
+    out << "</DataArray>\n";
+    std::vector<vec3> axis(n);
+    using orientation = std::remove_cvref_t<decltype(b.orientation[0])>;
+    for (std::size_t e = 0; e < n; ++e) {
+      const auto& o = b.orientation[b.body_of(static_cast<std::uint32_t>(e))];
+      if constexpr (std::is_same_v<orientation, vec3>)
+        axis[e] = o;
+      else
+        axis[e] = o * vec3::UnitX();
+    }
+    write_vectors(out, "axis", axis);
+    if constexpr (!std::is_same_v<orientation, vec3>) {
+      out << "<DataArray type=\"Float64\" Name=\"orientation\" NumberOfComponents=\"4\" "
+             "format=\"ascii\">\n";
+      for (std::size_t e = 0; e < n; ++e) {
+        const auto& q = b.orientation[b.body_of(static_cast<std::uint32_t>(e))];
+        out << q.w() << ' ' << q.x() << ' ' << q.y() << ' ' << q.z() << '\n';
+      }
+      out << "</DataArray>\n";
+    }
   }
 
   /// The walls' triangles; false (and no file) when the simulation has no wall.

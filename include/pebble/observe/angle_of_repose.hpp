@@ -3,10 +3,11 @@
 // (a slab at the front wall, a slice through a cone's axis) are binned along a horizontal
 // direction, the surface height of each bin taken as the top of its highest particle, and a
 // straight line fitted to the heights by least squares between two positions that leave out
-// the crest and the toe (each bin's point is its highest particle's top and position). The angle is atan |slope| and its uncertainty the standard error of the
-// slope carried through atan (sigma_b / (1 + b^2)); the Santos flow box averages four such
-// angles, two piles seen from the front and the back (its Eq. 6), which surface_angle gives one
-// at a time. Bins without a particle are left out of the fit.
+// the crest and the toe (each bin's point is its highest particle's top and position). The angle is
+// atan |slope| and its uncertainty the standard error of the slope carried through atan (sigma_b /
+// (1 + b^2)); the Santos flow box averages four such angles, two piles seen from the front and the
+// back (its Eq. 6), which surface_angle gives one at a time. Bins without a particle are left out
+// of the fit.
 #include <pebble/core/error.hpp>
 #include <pebble/core/particle_id.hpp>
 #include <pebble/core/vec3.hpp>
@@ -24,11 +25,11 @@ namespace pebble {
 /// Where and how to read a heap's surface.
 template <class Band>
 struct surface_profile {
-  Band band;                   ///< particles whose centres it holds (a region of insert/regions.hpp)
+  Band band;  ///< particles whose centres it holds (a region of insert/regions.hpp)
   vec3 along = vec3::UnitX();  ///< horizontal direction the slope is measured along
   vec3 up = vec3::UnitZ();
-  double from = 0, to = 0;     ///< the fitted range of positions along `along` [m]
-  double bin = 0;              ///< bin width [m], about a particle diameter
+  double from = 0, to = 0;  ///< the fitted range of positions along `along` [m]
+  double bin = 0;           ///< bin width [m], about a particle diameter
 };
 
 struct repose_angle {

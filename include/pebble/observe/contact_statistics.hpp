@@ -14,8 +14,8 @@ namespace pebble {
 
 struct force_distribution {
   std::size_t contacts = 0;
-  double mean = 0;            ///< mean normal force [N]
-  double bin_width = 0;       ///< in units of the mean
+  double mean = 0;              ///< mean normal force [N]
+  double bin_width = 0;         ///< in units of the mean
   std::vector<double> density;  ///< P(f / <f>) per bin; sums to 1 / bin_width
 };
 
@@ -38,8 +38,7 @@ force_distribution normal_force_distribution(const Simulation& sim, std::size_t 
   if (!(out.mean > 0)) return out;
   for (const double f : forces) {
     const double bin = std::floor(f / out.mean / out.bin_width);
-    out.density[static_cast<std::size_t>(std::clamp(bin, 0.0, static_cast<double>(bins - 1)))] +=
-        1;
+    out.density[static_cast<std::size_t>(std::clamp(bin, 0.0, static_cast<double>(bins - 1)))] += 1;
   }
   for (double& d : out.density) d /= static_cast<double>(forces.size()) * out.bin_width;
   return out;

@@ -85,7 +85,8 @@ packing_measure packing_in(const Simulation& sim, Region region) {
         inside += region.holds(point, 0) ? 1 : 0;
       }
     if (inside == 0) continue;
-    m.solid_volume += body_volume(sim, p) * static_cast<double>(inside) / static_cast<double>(total);
+    m.solid_volume +=
+        body_volume(sim, p) * static_cast<double>(inside) / static_cast<double>(total);
     ++m.bodies;
   }
   return m;

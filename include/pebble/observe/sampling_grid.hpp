@@ -64,9 +64,10 @@ struct cartesian_cells {
   vec3 centre(std::size_t cell) const noexcept {
     const std::size_t i = cell % counts[0], j = cell / counts[0] % counts[1],
                       k = cell / (counts[0] * counts[1]);
-    const vec3 step = (high - low).cwiseQuotient(
-        vec3(static_cast<double>(counts[0]), static_cast<double>(counts[1]),
-             static_cast<double>(counts[2])));
+    const vec3 step =
+        (high - low)
+            .cwiseQuotient(vec3(static_cast<double>(counts[0]), static_cast<double>(counts[1]),
+                                static_cast<double>(counts[2])));
     return low + step.cwiseProduct(
                      vec3(static_cast<double>(i), static_cast<double>(j), static_cast<double>(k)) +
                      vec3::Constant(0.5));
@@ -160,12 +161,12 @@ struct component_histogram {
 
 /// One cell's statistics over the window.
 struct cell_statistics {
-  double particles = 0;                ///< mean number of particles per sample
-  vec3 mean_velocity = vec3::Zero();   ///< per component, over all particle-samples [m/s]
+  double particles = 0;               ///< mean number of particles per sample
+  vec3 mean_velocity = vec3::Zero();  ///< per component, over all particle-samples [m/s]
   vec3 velocity_deviation = vec3::Zero();
-  double solid_fraction = 0;           ///< mean over the samples
-  double coordination = 0;             ///< mean contacts per particle (walls included)
-  std::vector<double> histogram;       ///< fractions of the particle-samples per bin
+  double solid_fraction = 0;      ///< mean over the samples
+  double coordination = 0;        ///< mean contacts per particle (walls included)
+  std::vector<double> histogram;  ///< fractions of the particle-samples per bin
 };
 
 template <class Layout>
@@ -177,12 +178,12 @@ class sampling_grid {
     if (histogram_) {
       const auto& h = *histogram_;
       if (h.component < 0 || h.component > 2)
-        throw invalid_parameter(detail::concat("sampling_grid: histogram component = ",
-                                               h.component, " is outside the allowed range [0, 2]"));
+        throw invalid_parameter(detail::concat("sampling_grid: histogram component = ", h.component,
+                                               " is outside the allowed range [0, 2]"));
       if (h.bins == 0)
         throw invalid_parameter("sampling_grid: histogram bins = 0; allowed range [1, inf)");
-      detail::require_in_range("sampling_grid: histogram high", h.high, h.low,
-                               detail::bound::open, detail::infinity, detail::bound::open);
+      detail::require_in_range("sampling_grid: histogram high", h.high, h.low, detail::bound::open,
+                               detail::infinity, detail::bound::open);
     }
     reset();
   }
@@ -250,8 +251,9 @@ class sampling_grid {
     }
     if (n > 0) {
       s.mean_velocity = sum_[cell] / n;
-      s.velocity_deviation =
-          (squares_[cell] / n - s.mean_velocity.cwiseProduct(s.mean_velocity)).cwiseMax(0).cwiseSqrt();
+      s.velocity_deviation = (squares_[cell] / n - s.mean_velocity.cwiseProduct(s.mean_velocity))
+                                 .cwiseMax(0)
+                                 .cwiseSqrt();
       s.coordination = contacts_[cell] / n;
     }
     if (histogram_) {

@@ -1,6 +1,7 @@
 #pragma once
 // Directional constant torque (Ai, Chen, Rotter & Ooi 2011, model type A):
-//   tau_i = -mu_r R* F_n w_rt / |w_rt|,  tau_j = -tau_i,  mu_r dimensionless.
+//   tau_i = -mu_r R* F_n w_rt / |w_rt|,  tau_j = -tau_i,  mu_r dimensionless (or a length eta
+//   in place of mu_r R*).
 // Its magnitude does not depend on speed, so near rest the plain form reverses w_rt every step
 // (chatter). The bounded form, the default, limits the magnitude so that it cannot reverse w_rt
 // within one step, |tau| <= |w_rt| / (2 dt (1/I_i + 1/I_j)). Near rest it then acts like a
@@ -33,7 +34,7 @@ struct constant_torque {
     const vec3 w_rt = relative_rolling_velocity(g);
     const double speed = w_rt.norm();
     if (speed == 0) return {};
-    const double magnitude = c.rolling_friction * g.effective_radius * g.normal_force;
+    const double magnitude = c.lever(g.effective_radius) * g.normal_force;
     double per_speed;  // |tau| / |w_rt|
     if (bounded && g.inverse_inertia_sum > 0) {
       // At most half the torque that would stop w_rt in one step, |w_rt| / (2 dt I_sum): the

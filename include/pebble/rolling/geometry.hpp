@@ -20,6 +20,10 @@ struct geometry {
   /// The time by which per-contact histories advance in this evaluation: dt in a step, zero
   /// when the loads of the current state are only looked at [s].
   double history_step;
+  /// Distances from each body's centre of mass to the contact point [m] (0 for a wall), filled
+  /// only for models that declare `static constexpr bool uses_arm_lengths = true`.
+  double arm_length_i;
+  double arm_length_j;
 };
 
 struct torque {
@@ -32,14 +36,31 @@ inline vec3 relative_rolling_velocity(const geometry& g) noexcept {
   return tangential_part(g.angular_velocity_i - g.angular_velocity_j, g.normal);
 }
 
-/// The pair constants of a model whose only one is the pair's rolling friction mu_r.
+/// The pair constants of a model whose only one is the pair's rolling friction: mu_r, or the
+/// length eta that stands for mu_r R.
 struct friction_coefficients {
   double rolling_friction = 0;  ///< mu_r, in the model's unit (docs/physics/rolling.md)
+  double rolling_length = 0;    ///< eta [m]
 
   static friction_coefficients of(const resolved_material&, const resolved_material&,
                                   const pair_parameters& p) noexcept {
-    return {p.rolling_friction};
+    return {p.rolling_friction, p.rolling_friction_length};
   }
+  /// The torque's lever for radius R: mu_r R, or eta (one of the two is zero).
+  double lever(double radius) const noexcept { return rolling_friction * radius + rolling_length; }
+};
+
+/// Whether a model's torques on i and j are equal and opposite, so that a pair conserves
+/// angular momentum; a model that does not declares `conserves_angular_momentum = false`.
+template <class Model>
+constexpr bool conserves_angular_momentum = !requires {
+  requires !Model::conserves_angular_momentum;
+};
+
+/// Whether a rolling model reads geometry::arm_length_i and _j.
+template <class Model>
+constexpr bool uses_arm_lengths = requires {
+  requires Model::uses_arm_lengths;
 };
 
 /// Tangential part of the relative angular velocity during the last drift: what a rolling

@@ -3,6 +3,7 @@
 // model of the list with every contact law and integrator (tests/support/policy_product.hpp).
 // A new model is its header, included here, and its name in the list.
 #include <pebble/rolling/constant_torque.hpp>
+#include <pebble/rolling/edem_standard.hpp>
 #include <pebble/rolling/none.hpp>
 #include <pebble/rolling/rvd.hpp>
 #include <pebble/rolling/viscous.hpp>
@@ -11,6 +12,6 @@
 
 namespace pebble::rolling {
 
-using models = std::tuple<none, constant_torque, rvd, viscous>;
+using models = std::tuple<none, constant_torque, rvd, edem_standard, viscous>;
 
 }  // namespace pebble::rolling

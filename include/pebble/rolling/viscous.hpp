@@ -15,10 +15,15 @@ struct viscous {
   static constexpr std::string_view name = "viscous";
   void validate() const noexcept {}
 
-  /// Per material pair: mu_r of the pair parameters.
+  /// Per material pair: mu_r of the pair parameters. A length has no meaning here (the torque
+  /// grows with speed), so rolling_friction_length is refused.
   using coefficients = friction_coefficients;
   coefficients derive(const resolved_material& a, const resolved_material& b,
-                      const pair_parameters& p) const noexcept {
+                      const pair_parameters& p) const {
+    if (p.rolling_friction_length > 0)
+      throw invalid_parameter(pebble::detail::concat(
+          "rolling::viscous: rolling_friction_length = ", p.rolling_friction_length,
+          " m; this model takes rolling_friction in s/m only (allowed length: 0)"));
     return friction_coefficients::of(a, b, p);
   }
 

@@ -26,6 +26,7 @@ struct sphere_levers {
     return {length_i * turn, -length_j * turn};
   }
   vec3 arm_i() const noexcept { return length_i * normal; }
+  std::pair<double, double> arm_lengths() const noexcept { return {length_i, length_j}; }
 };
 
 /// Arms of two clump elements, general vectors from their bodies' centres.
@@ -40,6 +41,7 @@ struct element_levers {
     return {from_i.cross(f), from_j.cross(f)};
   }
   vec3 arm_i() const noexcept { return from_i; }
+  std::pair<double, double> arm_lengths() const noexcept { return {from_i.norm(), from_j.norm()}; }
 };
 
 }  // namespace pebble::detail

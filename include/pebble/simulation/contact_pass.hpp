@@ -12,6 +12,7 @@
 #include <pebble/detail/contact_kernel.hpp>
 #include <pebble/detail/wall_load.hpp>
 #include <pebble/observe/energy_ledger.hpp>
+#include <pebble/rolling/geometry.hpp>
 #include <pebble/simulation/contact_levers.hpp>
 #include <pebble/simulation/work_split.hpp>
 #include <pebble/state/sphere_bodies.hpp>
@@ -23,6 +24,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <tuple>
 
 namespace pebble::detail {
 
@@ -195,7 +197,11 @@ class contact_pass {
                             wj,
                             vec3{},
                             vec3{},
-                            inv_ii + bodies.rolling_inverse_inertia(bj)};
+                            inv_ii + bodies.rolling_inverse_inertia(bj),
+                            0.0,
+                            0.0};
+        if constexpr (rolling::uses_arm_lengths<Rolling>)
+          std::tie(frame.arm_length_i, frame.arm_length_j) = levers.arm_lengths();
         if constexpr (SeparateDrift) {
           const vec3& drift_wj = drift[bj].angular_velocity;
           frame.drift_velocity =
@@ -287,7 +293,10 @@ class contact_pass {
                         wall_spin,
                         vec3{},
                         wall_spin,
-                        bodies.rolling_inverse_inertia(b)};
+                        bodies.rolling_inverse_inertia(b),
+                        0.0,
+                        0.0};
+    if constexpr (rolling::uses_arm_lengths<Rolling>) frame.arm_length_i = arm.norm();
     if constexpr (SeparateDrift) {
       const state::drift_motion* drift = drift_of(bodies);
       frame.drift_velocity =
