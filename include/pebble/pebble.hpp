@@ -20,6 +20,7 @@
 #include <pebble/io/contact_writer.hpp>
 #include <pebble/io/csv_writer.hpp>
 #include <pebble/io/particle_writer.hpp>
+#include <pebble/io/series_writer.hpp>
 #include <pebble/io/stl_reader.hpp>
 #include <pebble/io/triangle_load_writer.hpp>
 #include <pebble/io/vtk_writer.hpp>

@@ -113,8 +113,12 @@ TEST_CASE("removed clumps take their elements; the others keep theirs") {
     CHECK(p.index % 3 != 0);
     CHECK(elements_of(p) == before[p.index]);
   }
-  sim.run(1e-3);  // the lists are rebuilt over what is left
+  sim.threads(2);  // the work is shared out again over what is left
+  sim.run(1e-3);   // the lists are rebuilt over what is left
   CHECK(sim.size() == 26);
+  sim.remove_particles([](const auto&, particle_id p) { return p.index % 3 == 1; });
+  sim.run(1e-3);  // removed between steps of a two-thread run
+  CHECK(sim.size() == 13);
 }
 
 TEST_CASE("a sink below a plane takes exactly the particles that fell through it") {

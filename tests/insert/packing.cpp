@@ -4,14 +4,17 @@
 // union volumes count once, whole or cut.
 #include <pebble/clumps.hpp>
 #include <pebble/insert/regions.hpp>
+#include <pebble/io/series_writer.hpp>
 #include <pebble/observe/packing.hpp>
 #include <pebble/pebble.hpp>
 
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <numbers>
 #include <support/bundle.hpp>
+#include <support/csv_read.hpp>
 #include <support/scenes.hpp>
 
 using namespace pebble;
@@ -71,4 +74,38 @@ TEST_CASE("clumps count their union volume once, whole or cut") {
   const auto cut = packing_in(sim, insert::box_region{{0, -0.01, -0.01}, {0.01, 0.01, 0.01}});
   CHECK(cut.solid_volume == doctest::Approx(1.5 * pair.volume()).epsilon(2e-3));
   CHECK(cut.bodies == 2);
+}
+
+TEST_CASE("the core packing fraction of a clump bed, and a packing series written over time") {
+  const test::glass_and_wall m;
+  simulation<test::shaped<shape::clump>> sim(m.mats);
+  const shape::clump pair("pair", {{{-0.5e-3, 0, 0}, 1e-3}, {{0.5e-3, 0, 0}, 1e-3}});
+  // Clumps on a 3 mm grid filling [0, 30 mm]^2 x [0, 30 mm]: the core [6, 24]^2 x [6, h - 6]
+  // holds the centres 7.5, 10.5, ..., 22.5 mm (6 per axis below the surface margin).
+  for (int i = 0; i < 10; ++i)
+    for (int j = 0; j < 10; ++j)
+      for (int k = 0; k < 10; ++k)
+        sim.add(pair, m.glass, vec3(1.5e-3 + 3e-3 * i, 1.5e-3 + 3e-3 * j, 1.5e-3 + 3e-3 * k),
+                Eigen::Quaterniond::Identity());
+  const core_packing core = core_packing_fraction(sim, 0.03, 0.006);
+  // The 95th percentile of the centre heights is the top layer, 28.5 mm: the core spans
+  // z in (6, 22.5) mm, its centres 7.5 ... 19.5 mm (5 layers) and 6 x 6 columns.
+  CHECK(core.surface == doctest::Approx(0.0285));
+  CHECK(core.fraction ==
+        doctest::Approx(6 * 6 * 5 * pair.volume() / (0.018 * 0.018 * (0.0285 - 0.012)))
+            .epsilon(1e-12));
+
+  const auto file = std::filesystem::temp_directory_path() / "pebble_packing_series.csv";
+  using sim_type = decltype(sim);
+  io::series_writer<sim_type> series(
+      file, {{"phi",
+              [](const sim_type& s) {
+                return packing_in(s, insert::box_region{{0, 0, 0}, {0.03, 0.03, 0.03}}).fraction();
+              }},
+             {"bodies", [](const sim_type& s) { return static_cast<double>(s.size()); }}});
+  series(sim);
+  const auto table = test::read_csv(file);
+  REQUIRE(table.rows.size() == 1);
+  CHECK(table.column("phi")[0] == doctest::Approx(1000 * pair.volume() / 2.7e-5));
+  CHECK(table.column("bodies")[0] == 1000);
 }
