@@ -24,6 +24,7 @@ pebble_add_test(test_threads SOURCES core/threads.cpp LABELS core)
 pebble_add_test(test_sorting SOURCES core/sorting.cpp LABELS core)
 pebble_add_test(test_scene_changes SOURCES core/scene_changes.cpp LABELS core)
 pebble_add_test(test_removal SOURCES core/removal.cpp LABELS core)
+pebble_add_test(test_robustness SOURCES core/robustness.cpp LABELS core)
 pebble_add_test(test_run_control SOURCES core/run_control.cpp LABELS core)
 # Clump shapes x rolling x integrator, one translation unit per shape.
 foreach(shape axisymmetric_clump clump)

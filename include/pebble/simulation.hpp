@@ -223,7 +223,12 @@ class simulation {
   /// in memory, and the threads' shares (ranges of bodies) become slabs across the longest axis,
   /// so that the fewest contacts and cache lines cross between them. Particle indices never
   /// change; only bodies() shows the storage order (see slot_of, particle_at).
-  void sort_interval(std::uint64_t steps) noexcept { neighbors_.sort_interval(steps); }
+  void sort_interval(std::int64_t steps) {
+    if (steps < 0)
+      throw invalid_parameter(
+          detail::concat("sort_interval = ", steps, " steps; allowed range [0, inf)"));
+    neighbors_.sort_interval(static_cast<std::uint64_t>(steps));
+  }
   std::uint64_t sort_interval() const noexcept { return neighbors_.sort_interval(); }
 
   /// Largest thread count threads() accepts.
@@ -289,9 +294,8 @@ class simulation {
   /// particles, start a motion); the change takes effect from the next step.
   template <class... Observers>
   void run(double duration, Observers&&... observers) {
-    detail::require_non_negative("run: duration", duration);
     prepare();
-    const auto count = static_cast<std::uint64_t>(std::llround(duration / dt_));
+    const std::uint64_t count = steps_in("run: duration", duration);
     (notify(observers), ...);
     for (std::uint64_t k = 0; k < count; ++k) {
       step();
@@ -304,9 +308,8 @@ class simulation {
   /// became true (run control: "until the bed is at rest, at most 2 s").
   template <class Done, class... Observers>
   bool run_until(Done&& done, double longest, Observers&&... observers) {
-    detail::require_non_negative("run_until: longest", longest);
     prepare();
-    const auto count = static_cast<std::uint64_t>(std::llround(longest / dt_));
+    const std::uint64_t count = steps_in("run_until: longest", longest);
     (notify(observers), ...);
     if (done(std::as_const(*this))) return true;
     for (std::uint64_t k = 0; k < count; ++k) {
@@ -551,13 +554,16 @@ class simulation {
   template <class F>
   void for_each_contact(F&& f) const {
     visit_touching([&](const detail::contact_frame& frame, const pair_entry& p,
-                       const history_type& h, const vec3& point, std::uint32_t i,
-                       std::uint32_t j) {
+                       const history_type& h, const vec3& point, std::uint32_t i, std::uint32_t j) {
       const detail::contact_loads loads = pass_.loads_at(frame, p, h, dt_);
       f(contact_view{{numbering_.particle_at(i)},
                      j == detail::contact_record::wall ? contact_view::wall
                                                        : particle_id{numbering_.particle_at(j)},
-                     frame.overlap, point, -frame.normal, loads.law.normal, loads.law.tangential});
+                     frame.overlap,
+                     point,
+                     -frame.normal,
+                     loads.law.normal,
+                     loads.law.tangential});
     });
   }
 
@@ -597,11 +603,11 @@ class simulation {
   /// The storage slot of particle i, which must exist.
   std::uint32_t checked(particle_id i) const {
     if (!numbering_.present(i.index))
-      throw invalid_parameter(
-          i.index < numbering_.issued()
-              ? detail::concat("particle #", i.index, " has been removed")
-              : detail::concat("particle index ", i.index, " is outside the allowed range [0, ",
-                               numbering_.issued(), ")"));
+      throw invalid_parameter(i.index < numbering_.issued()
+                                  ? detail::concat("particle #", i.index, " has been removed")
+                                  : detail::concat("particle index ", i.index,
+                                                   " is outside the allowed range [0, ",
+                                                   numbering_.issued(), ")"));
     return numbering_.slot_of(i.index);
   }
 
@@ -649,6 +655,7 @@ class simulation {
     neighbors_.mark_stale();
     pending_.loads = true;
     pending_.time_step_check = true;
+    pending_.overlap_check = true;
     state_changed();
   }
   /// Velocities changed: the ledger restarts (its balance starts from the kinetic energy).
@@ -677,6 +684,8 @@ class simulation {
       if (neighbors_.stale()) rebuild_lists();
       bodies_.refresh_angular_velocities();
       evaluate_loads<false>({dt_, 0.0});
+      if (pending_.overlap_check) warn_deep_overlaps();
+      pending_.overlap_check = false;
     }
     if (pending_.ledger_restart) {
       if constexpr (has_energy_ledger) {
@@ -695,6 +704,50 @@ class simulation {
     if (neighbors_.rebuild(bodies_, walls_, numbering_, steps_, work_))
       work_.forget_timings();  // timed in the old order
     share_work();
+  }
+
+  /// Warns, once per scene change, of contacts that start deeper than deep_overlap times R*
+  /// (bodies placed into each other): released, the spring's energy parts them at about
+  /// sqrt(2 U / m*), which the warning gives for the deepest.
+  void warn_deep_overlaps() const {
+    static constexpr double deep_overlap = 0.05;
+    std::size_t deep = 0;
+    double worst = 0, speed = 0;
+    std::uint32_t first = 0, second = 0;
+    const contact_law& law = pass_.contact_law();
+    visit_touching([&](const detail::contact_frame& f, const pair_entry& p, const history_type&,
+                       const vec3&, std::uint32_t i, std::uint32_t j) {
+      const double depth = f.overlap / f.effective_radius;
+      if (!(depth > deep_overlap)) return;
+      ++deep;
+      if (depth <= worst) return;
+      worst = depth;
+      first = i;
+      second = j;
+      const contact::geometry g = detail::geometry_of<separate_drift>(f, 0.0);
+      speed = std::sqrt(2 * law.normal_energy(g, p.contact) / f.effective_mass);
+    });
+    if (deep == 0) return;
+    const std::string other = second == detail::contact_record::wall
+                                  ? std::string("a wall")
+                                  : detail::concat("particle #", numbering_.particle_at(second));
+    warn(detail::concat(deep, " contacts start deeper than ", deep_overlap,
+                        " of their effective radius; the deepest, particle #",
+                        numbering_.particle_at(first), " with ", other, ", by ", worst,
+                        " of it: released, its spring would part them at about ", speed,
+                        " m/s (place the bodies apart, or let them settle with a small step)"));
+  }
+
+  /// The whole steps of dt in `duration` (rounded), refused naming `what` when negative or more
+  /// than a step counter can hold.
+  std::uint64_t steps_in(const char* what, double duration) const {
+    detail::require_non_negative(what, duration);
+    const double steps = std::round(duration / dt_);
+    constexpr double most = 4e18;  // below 2^63: the counters and llround stay exact
+    if (!(steps <= most))
+      throw invalid_parameter(detail::concat(what, " = ", duration, " s is ", steps, " steps of ",
+                                             dt_, " s; allowed range [0, ", most, "] steps"));
+    return static_cast<std::uint64_t>(steps);
   }
 
   /// Calls an observer of run or run_until: with the simulation itself when it takes a
@@ -770,6 +823,7 @@ class simulation {
     bool loads = true;            ///< re-evaluate the loads of the current state
     bool ledger_restart = true;   ///< restart the energy ledger
     bool time_step_check = true;  ///< compare the time step with the Rayleigh time
+    bool overlap_check = true;    ///< look for contacts the scene change made deep
   };
 
   materials materials_;

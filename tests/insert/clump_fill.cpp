@@ -12,6 +12,7 @@
 #include <numbers>
 #include <support/bundle.hpp>
 #include <support/errors.hpp>
+#include <support/gaps.hpp>
 #include <support/scenes.hpp>
 #include <support/vtk_read.hpp>
 #include <vector>
@@ -26,19 +27,6 @@ const shape::clump& pair_clump() {
   // Two spheres of 1 mm and 0.6 mm radius, centres 1.2 mm apart.
   static const shape::clump c("pair", {{{0, 0, 0}, 1e-3}, {{1.2e-3, 0, 0}, 0.6e-3}});
   return c;
-}
-
-/// The smallest gap between elements of different bodies (negative: an overlap).
-template <class Sim>
-double smallest_element_gap(const Sim& sim) {
-  const auto& b = sim.bodies();
-  const auto& x = b.element_positions();
-  const auto& r = b.element_radii();
-  double gap = 1e9;
-  for (std::uint32_t i = 0; i < x.size(); ++i)
-    for (std::uint32_t j = i + 1; j < x.size(); ++j)
-      if (b.body_of(i) != b.body_of(j)) gap = std::min(gap, (x[i] - x[j]).norm() - r[i] - r[j]);
-  return gap;
 }
 
 }  // namespace
@@ -103,7 +91,7 @@ TEST_CASE("general clumps fill a box at random orientations, sized by equivalent
   const auto report = insert::fill(sim, box, sizes, m.glass, fill_target::count(400), random);
   REQUIRE(report.complete);
   CHECK(sim.size() == 400);
-  CHECK(smallest_element_gap(sim) >= 0);
+  CHECK(test::smallest_element_gap(sim) >= 0);
   const auto& x = sim.bodies().element_positions();
   const auto& r = sim.bodies().element_radii();
   for (std::size_t e = 0; e < x.size(); ++e) CHECK(box.holds(x[e], r[e]));
@@ -140,7 +128,7 @@ TEST_CASE("axisymmetric clumps fill a cylinder; a given orientation is kept; bou
   CHECK(sizes.template_diameter() == doctest::Approx(4e-3).epsilon(1e-12));
   const auto report = insert::fill(sim, can, sizes, m.glass, fill_target::count(60), random);
   REQUIRE(report.complete);
-  CHECK(smallest_element_gap(sim) >= 0);
+  CHECK(test::smallest_element_gap(sim) >= 0);
   for (const particle_id p : sim.particles()) {
     CHECK(sim.orientation(p) == up);
     CHECK(sim.mass(p) == doctest::Approx(rod.mass(2500)).epsilon(1e-14));

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <support/bundle.hpp>
 #include <support/errors.hpp>
+#include <support/gaps.hpp>
 #include <support/scenes.hpp>
 #include <vector>
 
@@ -22,18 +23,6 @@ using insert::size_distribution;
 struct vessel_config : test::bundle<> {
   using walls = pebble::walls<wall::plane, wall::cylinder>;
 };
-
-/// The smallest gap between two particles of sim (negative: an overlap).
-template <class Sim>
-double smallest_gap(const Sim& sim) {
-  double gap = 1e9;
-  for (const particle_id a : sim.particles())
-    for (const particle_id b : sim.particles())
-      if (a.index < b.index)
-        gap = std::min(gap,
-                       (sim.position(a) - sim.position(b)).norm() - sim.radius(a) - sim.radius(b));
-  return gap;
-}
 
 }  // namespace
 
@@ -48,7 +37,7 @@ TEST_CASE("a box filled to a count: every sphere inside, none overlapping anothe
   CHECK(report.complete);
   CHECK(report.placed == 500);
   CHECK(sim.size() == 501);
-  CHECK(smallest_gap(sim) >= 0);
+  CHECK(test::smallest_element_gap(sim) >= 0);
   double mass = 0;
   for (const particle_id p : sim.particles()) {
     if (p == big) continue;
@@ -81,7 +70,7 @@ TEST_CASE("filled to a mass and to a packing fraction; walls keep the spheres in
       insert::fill(sim, upper, sizes, m.glass, fill_target::packing_fraction(0.2), random);
   CHECK(packed.complete);
   CHECK(packed.volume >= 0.2 * upper.volume());
-  CHECK(smallest_gap(sim) >= 0);
+  CHECK(test::smallest_element_gap(sim) >= 0);
 }
 
 TEST_CASE("a region that cannot take what is asked is reported, not looped on") {

@@ -15,6 +15,7 @@
 #include <numbers>
 #include <support/bundle.hpp>
 #include <support/errors.hpp>
+#include <support/gaps.hpp>
 #include <support/scenes.hpp>
 
 using namespace pebble;
@@ -97,13 +98,7 @@ TEST_CASE("lattice fills: fcc and simple cubic densities, no overlaps, inside th
                                              m.glass, random, {.limit = 500});
     CHECK(report.placed == 500);
     CHECK(report.complete);
-    double gap = 1;
-    for (const particle_id a : sim.particles())
-      for (const particle_id b : sim.particles())
-        if (a < b)
-          gap = std::min(
-              gap, (sim.position(a) - sim.position(b)).norm() - sim.radius(a) - sim.radius(b));
-    CHECK(gap > 0);
+    CHECK(test::smallest_element_gap(sim) > 0);
   }
 }
 
@@ -116,12 +111,5 @@ TEST_CASE("clumps on a lattice at random orientations never touch") {
   insert::lattice_fill(sim, insert::box_region{{0, 0, 0}, {0.02, 0.02, 0.02}}, sizes, m.glass,
                        random);
   CHECK(sim.size() > 100);
-  const auto& b = sim.bodies();
-  const auto& x = b.element_positions();
-  const auto& r = b.element_radii();
-  double gap = 1;
-  for (std::uint32_t i = 0; i < x.size(); ++i)
-    for (std::uint32_t j = i + 1; j < x.size(); ++j)
-      if (b.body_of(i) != b.body_of(j)) gap = std::min(gap, (x[i] - x[j]).norm() - r[i] - r[j]);
-  CHECK(gap > 0);
+  CHECK(test::smallest_element_gap(sim) > 0);
 }

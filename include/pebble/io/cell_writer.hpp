@@ -59,6 +59,7 @@ class cell_writer {
     if (sim.time() + 1e-6 * sim.time_step() < end_) return;
     std::ofstream out = files_->open_next(".csv");
     write_cells(out, *grid_, sim.time());
+    files_->written(out);
     grid_->reset();
     end_ += window_;
   }

@@ -4,6 +4,7 @@
 // one written for a placed particle is in world coordinates. Reading either gives the element
 // list, from which a clump computes its own centroid and principal frame.
 #include <pebble/core/error.hpp>
+#include <pebble/io/text_io.hpp>
 #include <pebble/shape/clump.hpp>
 
 #include <Eigen/Geometry>
@@ -34,13 +35,7 @@ inline std::vector<shape::element> read_clump_elements(const std::filesystem::pa
     const std::string at = detail::concat("clump file '", file.string(), "' line ", number);
     while (fields >> word) {
       if (count == 4) throw invalid_parameter(at + ": more than four numbers; expected 'x y z r'");
-      std::size_t used = 0;
-      try {
-        v[count] = std::stod(word, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used != word.size() || !std::isfinite(v[count]))
+      if (!parse_number(word, v[count]))
         throw invalid_parameter(at + ": '" + word + "' is not a finite number; expected 'x y z r'");
       ++count;
     }
@@ -64,13 +59,12 @@ inline shape::clump read_clump(const std::filesystem::path& file, std::string ty
 inline void write_clump_elements(const std::filesystem::path& file,
                                  const std::vector<shape::element>& elements,
                                  const std::string& comment) {
-  if (!file.parent_path().empty()) std::filesystem::create_directories(file.parent_path());
-  std::ofstream out(file);
-  if (!out) throw std::runtime_error("clump file '" + file.string() + "' cannot be written");
-  out.precision(17);
+  // 17 significant digits: every double reads back to itself.
+  std::ofstream out = open_output(file, "write_clump", 17);
   out << "# " << comment << "\n# x y z r [m]\n";
   for (const auto& e : elements)
     out << e.centre.x() << ' ' << e.centre.y() << ' ' << e.centre.z() << ' ' << e.radius << '\n';
+  check_written(out, file, "write_clump");
 }
 
 /// Writes a clump type in its body frame.

@@ -31,6 +31,7 @@ class contact_writer {
           << ',' << c.tangential_force.x() << ',' << c.tangential_force.y() << ','
           << c.tangential_force.z() << '\n';
     });
+    files_->written(out);
   }
 
   std::size_t files() const noexcept { return files_->count(); }

@@ -1,6 +1,7 @@
 #pragma once
 // A CSV time series of the observables (and of the energy ledger when the simulator keeps one),
 // one row per call.
+#include <pebble/io/text_io.hpp>
 #include <pebble/observe/observables.hpp>
 
 #include <filesystem>
@@ -30,15 +31,12 @@ class csv_writer {
           << l.normal_damping << ',' << l.tangential_work << ',' << l.rolling_work;
     }
     out << '\n';
-    out.flush();
+    check_written(out, file_, "csv_writer");
   }
 
  private:
   void open(bool ledger) {
-    if (!file_.parent_path().empty()) std::filesystem::create_directories(file_.parent_path());
-    out_ = std::make_shared<std::ofstream>(file_);
-    if (!*out_) throw std::runtime_error("csv_writer: cannot write " + file_.string());
-    out_->precision(12);
+    out_ = std::make_shared<std::ofstream>(open_output(file_, "csv_writer"));
     *out_ << "time,kinetic_translational,kinetic_rotational,momentum_x,momentum_y,momentum_z,"
              "angular_momentum_x,angular_momentum_y,angular_momentum_z,particle_contacts,"
              "wall_contacts,max_overlap";

@@ -3,6 +3,7 @@
 // io/triangle_load_writer.hpp): the file, opened with its header at the first call, and the
 // clock that says when an interval has ended (interval 0: at every call).
 #include <pebble/core/error.hpp>
+#include <pebble/io/text_io.hpp>
 
 #include <filesystem>
 #include <fstream>
@@ -24,11 +25,7 @@ class interval_series {
   bool started() const noexcept { return out_ != nullptr; }
   /// Opens the file with its header line; the first interval starts at `now`.
   void start(double now, std::string_view header) {
-    if (!file_.parent_path().empty()) std::filesystem::create_directories(file_.parent_path());
-    out_ = std::make_shared<std::ofstream>(file_);
-    if (!*out_)
-      throw std::runtime_error(pebble::detail::concat(what_, ": cannot write ", file_.string()));
-    out_->precision(12);
+    out_ = std::make_shared<std::ofstream>(open_output(file_, what_));
     *out_ << header << '\n';
     next_ = now + interval_;
   }
@@ -42,6 +39,8 @@ class interval_series {
     return true;
   }
   std::ostream& out() noexcept { return *out_; }
+  /// A row is complete: flushed, and a failed write reported naming the file.
+  void written() { check_written(*out_, file_, what_); }
 
  private:
   std::filesystem::path file_;

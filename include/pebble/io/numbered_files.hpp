@@ -2,6 +2,7 @@
 // Snapshot series: one file per call, <prefix>_NNNNNN<extension>, numbered from 0, the directory
 // created at the first (io/vtk_writer.hpp, io/particle_writer.hpp, io/contact_writer.hpp).
 #include <pebble/core/error.hpp>
+#include <pebble/io/text_io.hpp>
 
 #include <cstdio>
 #include <filesystem>
@@ -33,22 +34,20 @@ class numbered_files {
     return name + number + std::string(extension);
   }
 
-  /// Opens the next file of the series for writing (12 significant digits).
+  /// Opens the next file of the series for writing (12 significant digits, classic locale);
+  /// the writer calls written() when it is complete.
   std::ofstream open_next(std::string_view extension) {
-    if (!prefix_.parent_path().empty()) std::filesystem::create_directories(prefix_.parent_path());
-    const std::filesystem::path file = path(count_++, extension);
-    std::ofstream out(file);
-    if (!out)
-      throw std::runtime_error(pebble::detail::concat(what_, ": cannot write ", file.string()));
-    out.precision(12);
-    return out;
+    last_ = path(count_++, extension);
+    return open_output(last_, what_);
   }
+  /// The file last opened is complete: flushed, and a failed write reported naming it.
+  void written(std::ostream& out) const { check_written(out, last_, what_); }
   /// Files opened so far.
   std::size_t count() const noexcept { return count_; }
   const std::filesystem::path& prefix() const noexcept { return prefix_; }
 
  private:
-  std::filesystem::path prefix_;
+  std::filesystem::path prefix_, last_;
   std::string what_;
   std::size_t count_ = 0;
 };

@@ -48,6 +48,7 @@ class particle_writer {
           out << ',' << o.w() << ',' << o.x() << ',' << o.y() << ',' << o.z() << '\n';
       }
     }
+    files_->written(out);
   }
 
   std::size_t files() const noexcept { return files_->count(); }

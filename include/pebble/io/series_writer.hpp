@@ -4,6 +4,7 @@
 // quantities that are one number per state: a packing fraction, a void ratio, a heap's angle,
 // a wall's load, the particles removed so far.
 #include <pebble/core/error.hpp>
+#include <pebble/io/text_io.hpp>
 
 #include <filesystem>
 #include <fstream>
@@ -40,15 +41,12 @@ class series_writer {
     out << sim.time();
     for (const column& c : columns_) out << ',' << c.value(sim);
     out << '\n';
-    out.flush();
+    check_written(out, file_, "series_writer");
   }
 
  private:
   void open() {
-    if (!file_.parent_path().empty()) std::filesystem::create_directories(file_.parent_path());
-    out_ = std::make_shared<std::ofstream>(file_);
-    if (!*out_) throw std::runtime_error("series_writer: cannot write " + file_.string());
-    out_->precision(12);
+    out_ = std::make_shared<std::ofstream>(open_output(file_, "series_writer"));
     *out_ << "time";
     for (const column& c : columns_) *out_ << ',' << c.name;
     *out_ << '\n';

@@ -7,6 +7,7 @@
 // refused with the file, the place and what was expected.
 #include <pebble/core/error.hpp>
 #include <pebble/core/vec3.hpp>
+#include <pebble/io/text_io.hpp>
 #include <pebble/wall/mesh.hpp>
 
 #include <cctype>
@@ -57,7 +58,9 @@ inline stl_triangles parse_binary_stl(const std::string& bytes, double scale) {
 /// Reads the ASCII format's words one at a time, counting lines for the messages.
 class stl_words {
  public:
-  stl_words(const std::string& text, std::string name) : in_(text), name_(std::move(name)) {}
+  stl_words(const std::string& text, std::string name) : in_(text), name_(std::move(name)) {
+    in_.imbue(std::locale::classic());
+  }
 
   bool next(std::string& word) {
     while (true) {
@@ -78,14 +81,10 @@ class stl_words {
   double number() {
     std::string word;
     if (!next(word)) fail("ends where a number was expected (truncated?)");
-    try {
-      std::size_t used = 0;
-      const double value = std::stod(word, &used);
-      if (used != word.size()) throw std::invalid_argument(word);
-      return value;
-    } catch (const std::exception&) {
-      fail(concat("has '", word, "' where a number was expected"));
-    }
+    double value = 0;
+    if (!parse_number(word, value))
+      fail(concat("has '", word, "' where a finite number was expected"));
+    return value;
   }
   [[noreturn]] void fail(const std::string& what) const {
     throw invalid_parameter(concat("read_stl: ", name_, " line ", line_, " ", what));

@@ -47,7 +47,7 @@ class triangle_load_writer {
       out << sim.time() << ',' << t << ',' << mean.x() << ',' << mean.y() << ',' << mean.z() << ','
           << pressure << ',' << samples_ << '\n';
     }
-    out.flush();
+    series_.written();
     std::fill(sum_.begin(), sum_.end(), vec3::Zero());
     samples_ = 0;
   }

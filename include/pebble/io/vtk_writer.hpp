@@ -6,6 +6,7 @@
 // parts. In ParaView, show the points with the "Point Gaussian" representation scaled by radius.
 #include <pebble/core/error.hpp>
 #include <pebble/core/vec3.hpp>
+#include <pebble/io/text_io.hpp>
 #include <pebble/wall/surface_mesh.hpp>
 
 #include <cstdint>
@@ -56,9 +57,7 @@ class vtk_writer {
 
   template <class Simulation>
   static void write_frame(const Simulation& sim, const std::filesystem::path& file) {
-    std::ofstream out(file);
-    if (!out) throw std::runtime_error("vtk_writer: cannot write " + file.string());
-    out.precision(10);
+    std::ofstream out = open_output(file, "vtk_writer", 10);
     const auto& b = sim.bodies();
     const std::size_t n = b.element_count();
     out << "<?xml version=\"1.0\"?>\n"
@@ -91,6 +90,7 @@ class vtk_writer {
     body_field("force", b.force);
     if constexpr (Simulation::has_orientation) write_orientations(out, b);
     out << "</PointData>\n</Piece>\n</PolyData>\n</VTKFile>\n";
+    check_written(out, file, "vtk_writer");
   }
 
   /// For clumps, per element: the body's clump type (its index among the stored types) and its
@@ -147,9 +147,7 @@ class vtk_writer {
       wall_of_triangle.resize(mesh.triangles.size(), walls++);
     });
     if (walls == 0) return false;
-    std::ofstream out(file);
-    if (!out) throw std::runtime_error("vtk_writer: cannot write " + file.string());
-    out.precision(10);
+    std::ofstream out = open_output(file, "vtk_writer", 10);
     out << "<?xml version=\"1.0\"?>\n"
         << "<VTKFile type=\"PolyData\" version=\"0.1\" byte_order=\"LittleEndian\">\n<PolyData>\n"
         << "<Piece NumberOfPoints=\"" << mesh.points.size() << "\" NumberOfPolys=\""
@@ -166,13 +164,12 @@ class vtk_writer {
     out << "</DataArray>\n</CellData>\n<PointData Vectors=\"velocity\">\n";
     write_vectors(out, "velocity", surface_velocity);
     out << "</PointData>\n</Piece>\n</PolyData>\n</VTKFile>\n";
+    check_written(out, file, "vtk_writer");
     return true;
   }
 
   void write_collection() const {
-    std::ofstream out(collection());
-    if (!out) throw std::runtime_error("vtk_writer: cannot write " + collection().string());
-    out.precision(12);
+    std::ofstream out = open_output(collection(), "vtk_writer");
     out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n<Collection>\n";
     for (const frame& f : frames_) {
       out << "<DataSet timestep=\"" << f.time << "\" part=\"0\" file=\"" << f.particles << "\"/>\n";
@@ -180,6 +177,7 @@ class vtk_writer {
         out << "<DataSet timestep=\"" << f.time << "\" part=\"1\" file=\"" << f.walls << "\"/>\n";
     }
     out << "</Collection>\n</VTKFile>\n";
+    check_written(out, collection(), "vtk_writer");
   }
 
   struct frame {

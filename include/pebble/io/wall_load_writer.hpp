@@ -37,7 +37,7 @@ class wall_load_writer {
     for (int k = 0; k < 3; ++k) out << ',' << mean.force[k];
     for (int k = 0; k < 3; ++k) out << ',' << mean.torque[k];
     out << ',' << mean.samples << '\n';
-    out.flush();
+    series_.written();
   }
 
  private:

@@ -47,6 +47,12 @@ class axisymmetric_clump {
           pebble::detail::concat(where, ": the elements leave a gap at offset ", gap,
                                  " m; they must overlap or touch to form one body"));
     mass_ = model == mass_model::exact_union ? *exact : detail::summed_axial_spheres(elements_);
+    // Radii so small (or so large) that the volume or the moments underflow or overflow leave
+    // no body to move.
+    pebble::detail::require_positive(where + ": volume", mass_.volume);
+    pebble::detail::require_positive(where + ": axial inertia per density", mass_.axial_inertia);
+    pebble::detail::require_positive(where + ": transverse inertia per density",
+                                     mass_.transverse_inertia);
     for (auto& e : elements_) e.offset -= mass_.centroid;
   }
 

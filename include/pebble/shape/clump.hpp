@@ -49,6 +49,7 @@ class clump {
     check_elements();
     pebble::detail::require_positive(where() + " supplied volume", supplied.volume);
     pebble::detail::require_finite_vector(where() + " supplied centroid", supplied.centroid);
+    check_supplied_inertia(supplied.inertia);
     set_frame(supplied, 0);
   }
 
@@ -118,6 +119,30 @@ class clump {
           pebble::detail::concat(where(), " element #", k,
                                  " is not connected to element #0 through overlapping or touching "
                                  "elements; a clump must be one body"));
+  }
+
+  /// A supplied inertia tensor must be one a real body has: symmetric (to 1e-9 of its largest
+  /// entry) with principal moments that satisfy the triangle inequality I3 <= I1 + I2 (to the
+  /// same tolerance), the bound every mass distribution meets.
+  void check_supplied_inertia(const mat3& inertia) const {
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        if (!std::isfinite(inertia(i, j)))
+          throw invalid_parameter(pebble::detail::concat(where(), " supplied inertia (", i, ", ", j,
+                                                         ") = ", inertia(i, j), " must be finite"));
+    const double scale = inertia.cwiseAbs().maxCoeff();
+    const double asymmetry = (inertia - inertia.transpose()).cwiseAbs().maxCoeff();
+    if (asymmetry > 1e-9 * scale)
+      throw invalid_parameter(pebble::detail::concat(
+          where(), " supplied inertia is not symmetric: |I - I^T| = ", asymmetry,
+          "; allowed range [0, ", 1e-9 * scale, "] (1e-9 of its largest entry)"));
+    const vec3 moments = Eigen::SelfAdjointEigenSolver<mat3>(inertia).eigenvalues();
+    if (moments.z() > (moments.x() + moments.y()) * (1 + 1e-9))
+      throw invalid_parameter(
+          pebble::detail::concat(where(), " supplied inertia has principal moments ", moments.x(),
+                                 ", ", moments.y(), ", ", moments.z(),
+                                 ": the largest exceeds the sum of the others, which no body does "
+                                 "(allowed range of I3: (0, I1 + I2])"));
   }
 
   void set_frame(const mass_properties& m, double error) {

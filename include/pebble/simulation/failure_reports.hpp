@@ -7,6 +7,7 @@
 #include <pebble/observe/energy_ledger.hpp>
 #include <pebble/simulation/work_split.hpp>
 
+#include <algorithm>
 #include <cstdint>
 #include <string>
 
@@ -18,7 +19,8 @@ struct run_position {
   double time;         ///< [s]
 };
 
-/// Names the first body whose position, velocity or angular velocity is not finite.
+/// Names the first body whose position, velocity or angular velocity is not finite; when every
+/// value is finite but their sum overflowed (velocities near 1e308), the fastest body.
 template <class Bodies>
 [[noreturn]] void report_non_finite(const Bodies& bodies, const particle_numbering& numbering,
                                     run_position at) {
@@ -31,7 +33,22 @@ template <class Bodies>
         v.x(), ", ", v.y(), ", ", v.z(), "), angular velocity (", w.x(), ", ", w.y(), ", ", w.z(),
         "); the time step is probably too large for the contact stiffness"));
   }
-  throw simulation_error("non-finite state without a non-finite particle");  // unreachable
+  std::uint32_t fastest = 0;
+  double largest = 0;
+  for (std::uint32_t b = 0; b < bodies.size(); ++b) {
+    const double size = std::max(bodies.velocity[b].cwiseAbs().maxCoeff(),
+                                 bodies.angular_velocity[b].cwiseAbs().maxCoeff());
+    if (size >= largest) {
+      largest = size;
+      fastest = b;
+    }
+  }
+  const vec3 &v = bodies.velocity[fastest], &w = bodies.angular_velocity[fastest];
+  throw simulation_error(
+      concat("the velocities overflowed at step ", at.step, " (t = ", at.time, " s): particle #",
+             numbering.particle_at(fastest), " has velocity (", v.x(), ", ", v.y(), ", ", v.z(),
+             ") and angular velocity (", w.x(), ", ", w.y(), ", ", w.z(),
+             "); a value given to the scene is absurd or the time step far too large"));
 }
 
 [[noreturn]] inline void report_overlap(const overlap_violation& violation,

@@ -47,10 +47,34 @@ struct profile {
   }
   double front() const { return points.front().first; }
   double back() const { return points.back().first; }
+
+  /// Throws invalid_parameter naming `where` unless the outline is one: at least three finite
+  /// points, z not decreasing, radii at least 0 and 0 at both ends, a volume above 0.
+  void validate(const std::string& where) const {
+    if (points.size() < 3)
+      throw invalid_parameter(pebble::detail::concat(where, ": profile of ", points.size(),
+                                                     " points; allowed range [3, inf)"));
+    for (std::size_t k = 0; k < points.size(); ++k) {
+      const std::string at = pebble::detail::concat(where, ": profile point #", k);
+      pebble::detail::require_finite(at + " z", points[k].first);
+      pebble::detail::require_non_negative(at + " radius", points[k].second);
+      if (k > 0 && points[k].first < points[k - 1].first)
+        throw invalid_parameter(
+            pebble::detail::concat(at, " z = ", points[k].first, " is below the point before it (",
+                                   points[k - 1].first, "); allowed range [previous z, inf)"));
+    }
+    if (points.front().second != 0 || points.back().second != 0)
+      throw invalid_parameter(pebble::detail::concat(
+          where, ": profile end radii ", points.front().second, " and ", points.back().second,
+          "; both ends must lie on the axis (radius 0)"));
+    pebble::detail::require_positive(where + ": profile volume", volume());
+  }
 };
 
 /// Cylinder of diameter d and length k d (flat ends).
 inline profile cylinder(double diameter, double aspect) {
+  pebble::detail::require_positive("cylinder profile: diameter", diameter);
+  pebble::detail::require_positive("cylinder profile: aspect", aspect);
   const double r = diameter / 2, l = aspect * diameter;
   return {{{0, 0}, {0, r}, {l, r}, {l, 0}}};
 }
@@ -58,6 +82,11 @@ inline profile cylinder(double diameter, double aspect) {
 /// Spheroid with semi-axis a along the axis and b across it (prolate a > b, oblate a < b),
 /// outlined by `segments` straight pieces.
 inline profile spheroid(double a, double b, int segments = 720) {
+  pebble::detail::require_positive("spheroid profile: a", a);
+  pebble::detail::require_positive("spheroid profile: b", b);
+  if (segments < 2)
+    throw invalid_parameter(pebble::detail::concat("spheroid profile: segments = ", segments,
+                                                   "; allowed range [2, inf)"));
   profile p;
   for (int k = 0; k <= segments; ++k) {
     const double t = std::numbers::pi * k / segments;
@@ -69,6 +98,9 @@ inline profile spheroid(double a, double b, int segments = 720) {
 
 /// Truncated cone (tapered cylinder) of length l from radius r0 to radius r1 (flat ends).
 inline profile cone(double length, double r0, double r1) {
+  pebble::detail::require_positive("cone profile: length", length);
+  pebble::detail::require_positive("cone profile: r0", r0);
+  pebble::detail::require_positive("cone profile: r1", r1);
   return {{{0, 0}, {0, r0}, {length, r1}, {length, 0}}};
 }
 
@@ -99,6 +131,7 @@ inline axisymmetric_clump inscribe(std::string type_name, const profile& p, int 
   if (n < 1)
     throw invalid_parameter(pebble::detail::concat("inscribe '", type_name, "': n = ", n,
                                                    " elements; allowed range [1, inf)"));
+  p.validate(pebble::detail::concat("inscribe '", type_name, "'"));
   const double middle = 0.5 * (p.front() + p.back());
   std::vector<axial_element> e;
   if (n == 1) {
@@ -114,8 +147,13 @@ inline axisymmetric_clump inscribe(std::string type_name, const profile& p, int 
   return axisymmetric_clump(std::move(type_name), std::move(e));
 }
 
-/// Two equal spheres of diameter d whose union is k d long (Favier's two-element particle).
+/// Two equal spheres of diameter d whose union is k d long (Favier's two-element particle), k in
+/// [1, 2] (1: one sphere, 2: two touching).
 inline axisymmetric_clump pair(std::string type_name, double diameter, double aspect) {
+  const std::string where = "pair '" + type_name + "'";
+  pebble::detail::require_positive(where + ": diameter", diameter);
+  pebble::detail::require_in_range(where + ": aspect", aspect, 1, pebble::detail::bound::closed, 2,
+                                   pebble::detail::bound::closed);
   const double r = diameter / 2;
   return axisymmetric_clump(std::move(type_name), {{0, r}, {(aspect - 1) * diameter, r}});
 }
