@@ -181,7 +181,7 @@ TEST_CASE("STL files: ASCII and binary give the same mesh; malformed ones are re
   CHECK(test::contains(refused(wrong), "line 3 has 'inner' where 'outer' was expected"));
   std::string not_a_number = text;
   not_a_number[not_a_number.find("vertex 0") + 7] = 'x';
-  CHECK(test::contains(refused(not_a_number), "has 'x' where a number was expected"));
+  CHECK(test::contains(refused(not_a_number), "has 'x' where a finite number was expected"));
   const std::string bytes = binary_stl(soup);
   CHECK(test::contains(refused(bytes.substr(0, bytes.size() - 7)),
                        "is neither binary STL (its size is not 84 + 50 n bytes) nor ASCII STL"));
