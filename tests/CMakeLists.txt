@@ -52,6 +52,7 @@ foreach(source IN LISTS fail_sources)
   set_tests_properties(static_fail_${name} PROPERTIES LABELS static)
 endforeach()
 pebble_add_test(test_output SOURCES io/output.cpp LABELS io)
+pebble_add_test(test_checkpoint SOURCES io/checkpoint.cpp LABELS io)
 
 # Host projects consuming pebble: installed package, add_subdirectory, FetchContent.
 foreach(mode find_package add_subdirectory fetch_content)

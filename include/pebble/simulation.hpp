@@ -147,7 +147,7 @@ class simulation {
     if (out.count == 0) return out;
     gather_pending_spills();  // spills name bodies by slot
     neighbors_.keep_only(bodies_, walls_, numbering_, kept);
-    work_.forget_timings();
+    work_.forget_work();
     scene_changed();
     return out;
   }
@@ -234,12 +234,14 @@ class simulation {
   /// Largest thread count threads() accepts.
   static constexpr unsigned max_threads = 256;
 
-  /// Runs the steps on n threads (default 1: no thread is started). The body passes split the
-  /// bodies evenly; the contact pass gives each thread a range of bodies, split where the
-  /// measured contact time is shared evenly, with the neighbour-list rows and wall contacts of
-  /// their elements. Loads on a later thread's bodies are spilled and added by the next body
-  /// pass (docs/design.md, "Threads"). Results equal the single-threaded ones up to the order of
-  /// floating-point additions. Throws invalid_parameter for n outside [1, max_threads].
+  /// Runs the steps on n threads (default 1: no thread is started). Each pass is cut into n
+  /// shares that the threads claim as they come free: the body passes split the bodies evenly;
+  /// the contact pass gives each share a range of bodies, split where the counted contact work
+  /// is shared evenly, with the neighbour-list rows and wall contacts of their elements. Loads
+  /// on a later share's bodies are spilled and added by the next body pass (docs/design.md,
+  /// "Threads"). A run on n threads repeats bit for bit; it equals the single-threaded one up
+  /// to the order of floating-point additions. Throws invalid_parameter for n outside
+  /// [1, max_threads].
   void threads(unsigned n) {
     if (n < 1 || n > max_threads)
       throw invalid_parameter(
@@ -584,6 +586,54 @@ class simulation {
   /// Number of neighbour-list rebuilds so far.
   std::uint64_t list_builds() const noexcept { return neighbors_.builds(); }
 
+  // ---- checkpoints -----------------------------------------------------------------------
+
+  /// The bundle's policies as a checkpoint records them, field by field:
+  /// "contact=hertz_mindlin;rolling=rvd;shape=sphere;integrator=velocity_verlet;walls=plane;
+  /// energy_ledger=0" (and rotation=... for clumps). A checkpoint loads only into a simulation
+  /// whose description is the same.
+  static std::string bundle_description() {
+    std::string d = detail::concat("contact=", contact_law::name, ";rolling=", rolling_model::name,
+                                   ";shape=", shape_type::name, ";integrator=", integrator::name);
+    if constexpr (has_orientation) d += detail::concat(";rotation=", rotation_scheme::name);
+    d += ";walls=" + wall_store::kind_names();
+    d += detail::concat(";energy_ledger=", has_energy_ledger ? 1 : 0);
+    return d;
+  }
+
+  /// Writes or reads the whole state between steps: materials and pair constants, the laws'
+  /// parameters, bodies and clump types, the lists with their contact histories and reference
+  /// state, the walls with their loads and motion state, the ledger, the particle numbers, the
+  /// work split, the settings, the time and step count (io/checkpoint.hpp writes and reads the
+  /// files). What is code stays the reader's: the walls' motion functions and mesh triangles
+  /// (the reader must hold the same walls), the warning handler and the thread count. Read on
+  /// the thread count that wrote it, a run continues bit for bit; on another, the work is
+  /// split anew and the sums run in another order.
+  template <class Archive>
+  void persist(Archive& a) {
+    a(materials_, pass_, pairs_, bodies_, neighbors_, walls_, ledger_, checks_, work_, gravity_,
+      dt_, time_, ledger_initial_kinetic_, steps_, pending_);
+    numbering_.persist(a, bodies_.size());
+    if constexpr (Archive::loading) {
+      const std::size_t mats = materials_.size(), elements = bodies_.element_count();
+      a.require(pairs_.materials() == mats, "the pair table does not match the materials");
+      for (std::uint32_t b = 0; b < bodies_.size(); ++b)
+        a.require(bodies_.material[b] < mats, "a particle names a material that does not exist");
+      a.require(neighbors_.stale() || (neighbors_.pairs().names_elements_below(elements) &&
+                                       neighbors_.reference_positions().size() == elements),
+                "the pair list names elements that do not exist");
+      walls_.for_each_set([&](auto& set) {
+        for (std::size_t w = 0; w < set.walls.size(); ++w)
+          a.require(set.material[w] < mats && set.candidates[w].names_elements_below(elements),
+                    "a wall names a material or an element that does not exist");
+      });
+      if (!work_.take_restored(a, static_cast<std::uint32_t>(bodies_.size()),
+                               static_cast<std::uint32_t>(elements)))
+        share_work();
+      walls_.share_loads(threads());
+    }
+  }
+
  private:
   using wall_store = detail::wall_store<history_type, wall_kinds>;
   using pair_entry = typename pair_table_type::entry;
@@ -702,7 +752,7 @@ class simulation {
     // Spills name bodies by slot: none may be pending when a sort moves the slots.
     gather_pending_spills();
     if (neighbors_.rebuild(bodies_, walls_, numbering_, steps_, work_))
-      work_.forget_timings();  // timed in the old order
+      work_.forget_work();  // counted in the old order
     share_work();
   }
 
@@ -775,9 +825,9 @@ class simulation {
                          bodies_.torque.data());
   }
 
-  /// Splits the bodies between the threads (simulation/work_split.hpp) and gives each thread its
-  /// own wall loads. Runs after every list build, every work_split::evaluations_per_split
-  /// evaluations and on a change of thread count.
+  /// Splits the bodies into the shares the threads claim (simulation/work_split.hpp) and gives
+  /// each share its own wall loads. Runs after every list build, every
+  /// work_split::evaluations_per_split evaluations and on a change of thread count.
   void share_work() {
     work_.split(bodies_, neighbors_.pairs(), bodies_.force.data(), bodies_.torque.data());
     walls_.share_loads(threads());
@@ -795,8 +845,8 @@ class simulation {
     bodies_.keep_previous_loads();
     ledger_.clear_records(threads());
     work_.contact_pass([&](auto& share, unsigned t) {
-      pass_.template evaluate_share<Commit>(share, t, step, bodies_, neighbors_.pairs(), walls_,
-                                            pairs_, ledger_);
+      return pass_.template evaluate_share<Commit>(share, t, step, bodies_, neighbors_.pairs(),
+                                                   walls_, pairs_, ledger_);
     });
     if (gathering == spill_gathering::now) gather_pending_spills();
     walls_.gather_loads(threads());

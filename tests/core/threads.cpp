@@ -7,6 +7,7 @@
 #include <atomic>
 #include <cmath>
 #include <stdexcept>
+#include <support/digest.hpp>
 #include <support/errors.hpp>
 #include <support/ledger_run.hpp>
 #include <support/packed_box.hpp>
@@ -79,6 +80,21 @@ TEST_CASE_TEMPLATE("threads take the steps one thread takes", Shape, shape::sphe
   }
 }
 
+TEST_CASE_TEMPLATE("a run on two threads repeats bit for bit", Shape, shape::sphere, shape::clump) {
+  // The split is a function of the scene and every sum runs in lane order, whichever thread
+  // claims which lane: three runs give one digest.
+  const test::glass_and_wall m;
+  auto digest_of_run = [&] {
+    auto sim = test::packed_box<test::packed_config<Shape>>(m);
+    sim.threads(2);
+    sim.run(400 * sim.time_step());
+    return test::state_digest(sim);
+  };
+  const std::uint64_t first = digest_of_run();
+  CHECK(digest_of_run() == first);
+  CHECK(digest_of_run() == first);
+}
+
 TEST_CASE("threads keep the energy ledger balanced") {
   const test::glass_and_wall m;
   auto sim =
@@ -124,16 +140,18 @@ TEST_CASE("thread counts outside [1, 256] are refused") {
   CHECK(sim.threads() == 2);
 }
 
-TEST_CASE("a team runs every member once per task and passes on a member's exception") {
+TEST_CASE("a team runs every lane once per task and passes on a lane's exception") {
   detail::thread_team team(3);
-  std::atomic<int> calls[3] = {0, 0, 0};
-  auto count = [&](unsigned member) { ++calls[member]; };
-  for (int k = 0; k < 1000; ++k) team.run(count);
+  constexpr unsigned lanes = 7;
+  std::atomic<int> calls[lanes] = {};
+  auto count = [&](unsigned lane) { ++calls[lane]; };
+  for (int k = 0; k < 1000; ++k) team.run(lanes, count);
   for (const auto& c : calls) CHECK(c.load() == 1000);
-  auto throwing = [&](unsigned member) {
-    if (member == 2) throw std::runtime_error("member 2 failed");
+  auto throwing = [&](unsigned lane) {
+    if (lane == 2 || lane == 5) throw std::runtime_error("lane " + std::to_string(lane));
   };
-  CHECK_THROWS_WITH_AS(team.run(throwing), "member 2 failed", std::runtime_error);
-  team.run(count);  // the team still works afterwards
+  CHECK_THROWS_WITH_AS(team.run(lanes, throwing), "lane 2", std::runtime_error);
+  team.run(lanes, count);  // the team still works afterwards
   CHECK(calls[2].load() == 1001);
+  CHECK(calls[5].load() == 1001);
 }

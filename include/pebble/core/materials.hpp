@@ -107,6 +107,14 @@ class materials {
     pairs_[b.index * size() + a.index] = p;
   }
 
+  /// Writes or reads the materials and pair parameters (checkpoints: core/archive.hpp).
+  template <class Archive>
+  void persist(Archive& a) {
+    a(entries_, pairs_);
+    a.require(pairs_.size() == entries_.size() * entries_.size(),
+              "the pair parameters do not match the materials");
+  }
+
   std::size_t size() const noexcept { return entries_.size(); }
 
   const resolved_material& operator[](material_id id) const {

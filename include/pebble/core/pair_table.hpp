@@ -47,6 +47,14 @@ class pair_table {
   bool defined(std::uint32_t a, std::uint32_t b) const noexcept { return defined_[a * n_ + b]; }
   std::size_t materials() const noexcept { return n_; }
 
+  /// Writes or reads the derived constants (checkpoints: core/archive.hpp).
+  template <class Archive>
+  void persist(Archive& a) {
+    a(n_, entries_, defined_);
+    a.require(entries_.size() == n_ * n_ && defined_.size() == n_ * n_,
+              "the pair table does not match the materials");
+  }
+
  private:
   std::size_t n_;
   std::vector<entry> entries_;

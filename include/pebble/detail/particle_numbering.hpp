@@ -20,6 +20,18 @@ class particle_numbering {
     return number;
   }
 
+  /// Writes or reads the numbering (checkpoints: core/archive.hpp); reading checks that the
+  /// slots and numbers are each other's inverse and that `slots` bodies are stored.
+  template <class Archive>
+  void persist(Archive& a, std::size_t slots) {
+    a(slot_of_particle_, particle_in_slot_, present_);
+    bool consistent = particle_in_slot_.size() == slots && present_.size() == slots;
+    for (std::uint32_t s = 0; consistent && s < particle_in_slot_.size(); ++s)
+      consistent = particle_in_slot_[s] < slot_of_particle_.size() &&
+                   slot_of_particle_[particle_in_slot_[s]] == s;
+    a.require(consistent, "the particle numbers and storage slots do not match");
+  }
+
   /// Numbers ever given out (present or removed).
   std::uint32_t issued() const noexcept {
     return static_cast<std::uint32_t>(slot_of_particle_.size());
@@ -43,7 +55,8 @@ class particle_numbering {
     for (std::uint32_t slot = 0; slot < particle_in_slot_.size(); ++slot)
       slot_of_particle_[particle_in_slot_[slot]] = slot;
     if (removes)
-      std::erase_if(present_, [&](std::uint32_t p) { return slot_of_particle_[p] == state::dropped; });
+      std::erase_if(present_,
+                    [&](std::uint32_t p) { return slot_of_particle_[p] == state::dropped; });
   }
 
  private:

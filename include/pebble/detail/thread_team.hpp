@@ -1,8 +1,12 @@
 #pragma once
-// A fixed team of threads that runs one task at a time on every member; the calling thread is
-// member 0. The phases of a time step follow each other within microseconds, so between tasks a
-// worker spins for a short while before it sleeps on an atomic: a running simulation pays no
-// system call per phase, an idle one burns no CPU.
+// A fixed team of threads that runs a task's lanes: task(lane) once for every lane in
+// [0, lanes), each lane claimed by whichever member is free (the calling thread is a member).
+// A member the system has descheduled holds up only the lane it is in: the others take the
+// lanes it has not claimed, and the task ends when every lane is done, without waiting for a
+// member that never woke for it. The phases of a time step follow each other within
+// microseconds, so a waiting member spins for a short while before it sleeps on an atomic: a
+// running simulation pays no system call per phase, an idle one burns no CPU.
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdint>
@@ -17,17 +21,62 @@
 
 namespace pebble::detail {
 
+/// Whether a team's tasks run on all its members or on the caller alone, chosen from their
+/// measured times. On a machine where another process holds a core, a member is descheduled
+/// for whole time slices and a task waits on the lane it holds; the caller alone is then
+/// faster. So the team runs a window of tasks one way, probes the other way for a short
+/// window, and keeps whichever had the shorter mean task. A probe that loses doubles the next
+/// window (up to longest_window), so that on a steady machine the probes cost less than
+/// probe / longest_window of the run; one that wins resets it. Who runs a lane never changes
+/// what it computes, so the choice changes no result.
+class team_pacing {
+ public:
+  using duration = std::chrono::steady_clock::duration;
+  static constexpr unsigned shortest_window = 4096, longest_window = 65536, probe = 512;
+
+  bool alone() const noexcept { return alone_; }
+
+  void record(duration task) noexcept {
+    total_ += task;
+    if (++count_ < (probing_ ? probe : window_)) return;
+    mean_[alone_] = total_ / count_;
+    total_ = duration::zero();
+    count_ = 0;
+    if (probing_) {  // the probed way becomes the chosen one if it was faster
+      const bool won = mean_[alone_] < mean_[!alone_];
+      if (!won) alone_ = !alone_;
+      window_ = won ? shortest_window : std::min(2 * window_, longest_window);
+      probing_ = false;
+    } else {  // a window is always followed by a probe of the other way
+      alone_ = !alone_;
+      probing_ = true;
+    }
+  }
+
+ private:
+  duration mean_[2] = {};  // the last mean task: [0] together, [1] alone
+  duration total_ = duration::zero();
+  unsigned count_ = 0, window_ = shortest_window;
+  bool alone_ = false, probing_ = false;
+};
+
 class thread_team {
  public:
+  /// Most lanes a task may have.
+  static constexpr unsigned max_lanes = 1024;
+
   /// `size` members: the caller and size - 1 workers started here (size >= 1).
-  explicit thread_team(unsigned size) : size_(size), errors_(size) {
+  explicit thread_team(unsigned size)
+      : size_(size),
+        errors_(max_lanes),
+        claimed_(std::make_unique<std::atomic<std::uint32_t>[]>(max_lanes)) {
     workers_.reserve(size - 1);
     for (unsigned member = 1; member < size; ++member)
       workers_.emplace_back([this, member] { serve(member); });
   }
   ~thread_team() {
     stopping_.store(true);
-    start_next();
+    publish(0);
     for (std::thread& w : workers_) w.join();
   }
   thread_team(const thread_team&) = delete;
@@ -35,25 +84,53 @@ class thread_team {
 
   unsigned size() const noexcept { return size_; }
 
-  /// Calls task(member) on every member and returns when all have returned; then rethrows the
-  /// exception of the lowest member that threw, if any.
+  /// Calls task(lane) for every lane in [0, lanes) (at most max_lanes), on any members, and
+  /// returns when all have returned; then rethrows the exception of the lowest lane that threw,
+  /// if any. Member m first runs its own lanes (m, m + size, ...), so that a lane's data stays
+  /// in one core's cache from task to task, then takes the lanes others have not started.
   template <class Task>
-  void run(Task& task) {
-    task_ = &task;
-    call_ = [](void* t, unsigned member) { (*static_cast<Task*>(t))(member); };
-    pending_.store(size_ - 1);
-    start_next();
-    attempt(0);
-    for (unsigned left; (left = pending_.load()) != 0;) await_change(pending_, left, caller_asleep_);
-    for (std::exception_ptr& e : errors_)
-      if (e) std::rethrow_exception(std::exchange(e, nullptr));
+  void run(unsigned lanes, Task& task) {
+    const clock::time_point start = clock::now();
+    if (pacing_.alone())
+      run_alone(lanes, task);
+    else
+      run_together(lanes, task);
+    pacing_.record(clock::now() - start);
+    std::exception_ptr first;
+    for (unsigned lane = 0; lane < lanes; ++lane)
+      if (errors_[lane] && !first)
+        first = std::exchange(errors_[lane], nullptr);
+      else
+        errors_[lane] = nullptr;
+    if (first) std::rethrow_exception(first);
   }
 
  private:
   using clock = std::chrono::steady_clock;
   /// How long a waiting thread spins before it sleeps: longer than the gap between two phases
-  /// of a step, much shorter than a pause for output.
-  static constexpr std::chrono::microseconds spin_time{500};
+  /// of a step, much shorter than a pause for output or a time slice of the system.
+  static constexpr std::chrono::microseconds spin_time{50};
+
+  template <class Task>
+  void run_alone(unsigned lanes, Task& task) noexcept {
+    for (unsigned lane = 0; lane < lanes; ++lane) {
+      try {
+        task(lane);
+      } catch (...) {
+        errors_[lane] = std::current_exception();
+      }
+    }
+  }
+
+  template <class Task>
+  void run_together(unsigned lanes, Task& task) {
+    task_.store(&task);
+    call_.store([](void* t, unsigned lane) { (*static_cast<Task*>(t))(lane); });
+    done_.store(0);
+    publish(lanes);
+    work(0, generation_.load());
+    for (unsigned done; (done = done_.load()) != lanes;) await_change(done_, done, caller_asleep_);
+  }
 
   static void relax() noexcept {
 #if defined(__x86_64__) || defined(__i386__)
@@ -69,7 +146,7 @@ class thread_team {
     for (unsigned k = 1;; ++k) {
       if (value.load() != seen) return;
       relax();
-      if (k % 256 == 0 && clock::now() > give_up) break;
+      if (k % 64 == 0 && clock::now() > give_up) break;
     }
     asleep.fetch_add(1);  // sequentially consistent: a change after this sees the sleeper
     while (value.load() == seen) value.wait(seen);
@@ -80,39 +157,64 @@ class thread_team {
     if (asleep.load() > 0) value.notify_all();
   }
 
-  void start_next() {
-    generation_.fetch_add(1);
+  /// Opens task `generation` of `lanes` lanes: each lane is marked unclaimed in it (claimed in
+  /// the one before), then the generation is announced. The last task has ended, so no member
+  /// claims while the marks are set.
+  void publish(unsigned lanes) {
+    const std::uint32_t generation = generation_.load() + 1;
+    for (unsigned lane = 0; lane < lanes; ++lane) claimed_[lane].store(generation - 1);
+    lanes_.store(lanes);
+    generation_.store(generation);
     wake(generation_, workers_asleep_);
   }
 
-  void attempt(unsigned member) noexcept {
+  /// Runs lane `lane` of the task of `generation` if no member has claimed it. A claim moves
+  /// the lane's mark from generation - 1 to generation: a member still holding an older
+  /// generation finds another mark and cannot claim, so it never calls a task that has ended.
+  void attempt(unsigned lane, std::uint32_t generation) noexcept {
+    std::uint32_t unclaimed = generation - 1;
+    if (claimed_[lane].load() != unclaimed ||
+        !claimed_[lane].compare_exchange_strong(unclaimed, generation))
+      return;
     try {
-      call_(task_, member);
+      call_.load()(task_.load(), lane);
     } catch (...) {
-      errors_[member] = std::current_exception();
+      errors_[lane] = std::current_exception();
     }
+    if (done_.fetch_add(1) + 1 == lanes_.load()) wake(done_, caller_asleep_);
+  }
+
+  /// Member `member`'s part of the task of `generation`: its own lanes, then, from the last,
+  /// those the others have not claimed.
+  void work(unsigned member, std::uint32_t generation) noexcept {
+    const unsigned lanes = std::min(lanes_.load(), max_lanes);
+    for (unsigned lane = member; lane < lanes; lane += size_) attempt(lane, generation);
+    for (unsigned lane = lanes; lane-- > 0;)
+      if (lane % size_ != member) attempt(lane, generation);
   }
 
   void serve(unsigned member) {
-    std::uint64_t seen = 0;
+    std::uint32_t seen = 0;
     for (;;) {
       await_change(generation_, seen, workers_asleep_);
       seen = generation_.load();
       if (stopping_.load()) return;
-      attempt(member);
-      if (pending_.fetch_sub(1) == 1) wake(pending_, caller_asleep_);
+      work(member, seen);
     }
   }
 
   unsigned size_;
   std::vector<std::thread> workers_;
-  std::vector<std::exception_ptr> errors_;  // one per member
-  void* task_ = nullptr;
-  void (*call_)(void*, unsigned) = nullptr;
-  std::atomic<std::uint64_t> generation_{0};  // bumped to start a task
-  std::atomic<unsigned> pending_{0};          // workers still running the task
+  std::vector<std::exception_ptr> errors_;                 // one per lane
+  std::unique_ptr<std::atomic<std::uint32_t>[]> claimed_;  // per lane: the last claiming generation
+  std::atomic<void*> task_{nullptr};
+  std::atomic<void (*)(void*, unsigned)> call_{nullptr};
+  std::atomic<unsigned> lanes_{0};
+  std::atomic<std::uint32_t> generation_{0};  // bumped to open a task
+  std::atomic<unsigned> done_{0};             // lanes of the task that have returned
   std::atomic<unsigned> workers_asleep_{0}, caller_asleep_{0};
   std::atomic<bool> stopping_{false};
+  team_pacing pacing_;
 };
 
 /// The team of a simulation, or none for one thread. A copy of a simulation runs on a team of
@@ -136,13 +238,14 @@ class team_handle {
   }
   unsigned size() const noexcept { return team_ ? team_->size() : 1; }
 
-  /// Runs task(member) on every member, or task(0) on the caller when there is no team.
+  /// Runs task(lane) for every lane in [0, lanes), on the team or, without one, in order on
+  /// the caller.
   template <class Task>
-  void run(Task& task) {
+  void run(unsigned lanes, Task& task) {
     if (team_)
-      team_->run(task);
+      team_->run(lanes, task);
     else
-      task(0u);
+      for (unsigned lane = 0; lane < lanes; ++lane) task(lane);
   }
 
  private:

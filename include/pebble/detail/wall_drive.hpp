@@ -86,6 +86,24 @@ class wall_drive {
                                     elapsed_, " s after it was set"));
     return step;
   }
+  /// Writes or reads the motion state (checkpoints: core/archive.hpp). A motion's functions
+  /// are code: the reader keeps its own, which must be of the same kind (a translation, a
+  /// rotation, both or none).
+  template <class Archive>
+  void persist(Archive& a) {
+    std::uint8_t shift = motion_.shift ? 1 : 0, angle = motion_.angle ? 1 : 0;
+    const std::uint8_t own_shift = shift, own_angle = angle;
+    a(shift, angle);
+    if constexpr (Archive::loading)
+      if (shift != own_shift || angle != own_angle)
+        a.fail(concat("a wall moved with ", shift ? "a" : "no", " translation and ",
+                      angle ? "a" : "no", " rotation; the simulation's wall has ",
+                      own_shift ? "a" : "no", " translation and ", own_angle ? "a" : "no",
+                      " rotation: set the same motion before loading"));
+    a(motion_.pivot, motion_.axis, servo_, constant_, elapsed_, offset_, angle_, turned_,
+      start_offset_, start_angle_, velocity_);
+  }
+
   /// The angle turned in the last advance [rad].
   double last_turn() const noexcept { return turned_; }
 

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <tuple>
 #include <type_traits>
 #include <vector>
@@ -39,12 +40,31 @@ struct wall_set {
   std::vector<Kind> walls;
   std::vector<std::uint32_t> material;
   std::vector<wall_load> load;         ///< what the elements exert on each wall
-  std::vector<wall_load> thread_load;  ///< each thread's part: thread t, wall w at t * walls + w
+  std::vector<wall_load> thread_load;  ///< each lane's part: lane t, wall w at t * walls + w
   std::vector<candidate_list<Kind, History>> candidates;
   std::vector<wall_drive> drive;      ///< each wall's whole-body motion
   std::vector<std::uint8_t> removed;  ///< 1: simulation::remove_wall took it out for good
   std::vector<std::uint8_t>
       enabled;  ///< 0: the wall touches nothing (simulation::set_wall_enabled)
+
+  /// Writes or reads the walls, their loads, candidates and motion state (checkpoints:
+  /// core/archive.hpp). The walls' geometry and motion state come from the archive; what is
+  /// code (motion functions, a mesh's triangles) stays the reader's own, so the reader must
+  /// hold the same walls: as many of this kind, with the same kinds of motion.
+  template <class Archive>
+  void persist(Archive& a) {
+    std::uint64_t count = walls.size();
+    a(count);
+    if constexpr (Archive::loading)
+      if (count != walls.size())
+        a.fail(pebble::detail::concat("it holds ", count, " walls of kind ", Kind::name,
+                                      ", the simulation ", walls.size(),
+                                      "; add the same walls before loading"));
+    a(walls, material, load, candidates, drive, removed, enabled);
+    a.require(material.size() == count && load.size() == count && candidates.size() == count &&
+                  drive.size() == count && removed.size() == count && enabled.size() == count,
+              "a wall kind's arrays differ in length");
+  }
 
   /// The velocity of wall w's surface at x: the whole wall's motion and the kind's own.
   vec3 velocity_at(std::size_t w, const vec3& x) const noexcept {
@@ -64,6 +84,18 @@ struct wall_store<History, walls<Kinds...>> {
 
   template <class Kind>
   static constexpr bool lists = (std::is_same_v<Kind, Kinds> || ...);
+
+  template <class Archive>
+  void persist(Archive& a) {
+    for_each_set([&](auto& set) { set.persist(a); });
+  }
+
+  /// The kinds' names, comma-separated, in the order the config lists them.
+  static std::string kind_names() {
+    std::string names;
+    ((names += (names.empty() ? "" : ","), names += Kinds::name), ...);
+    return names;
+  }
 
   template <class F>
   void for_each_set(F&& f) {
@@ -95,19 +127,18 @@ struct wall_store<History, walls<Kinds...>> {
     return fastest;
   }
 
-  /// Gives each of `threads` threads its own zeroed load per wall.
-  void share_loads(unsigned threads) {
-    for_each_set(
-        [&](auto& set) { set.thread_load.assign(threads * set.walls.size(), wall_load{}); });
+  /// Gives each of the work split's `lanes` its own zeroed load per wall.
+  void share_loads(unsigned lanes) {
+    for_each_set([&](auto& set) { set.thread_load.assign(lanes * set.walls.size(), wall_load{}); });
   }
 
-  /// Each wall's load: the sum of the threads' parts, in thread order.
-  void gather_loads(unsigned threads) noexcept {
+  /// Each wall's load: the sum of the lanes' parts, in lane order.
+  void gather_loads(unsigned lanes) noexcept {
     for_each_set([&](auto& set) {
       const std::size_t walls = set.walls.size();
       for (std::size_t w = 0; w < walls; ++w) {
         set.load[w] = set.thread_load[w];
-        for (unsigned t = 1; t < threads; ++t) set.load[w] += set.thread_load[t * walls + w];
+        for (unsigned t = 1; t < lanes; ++t) set.load[w] += set.thread_load[t * walls + w];
       }
     });
   }

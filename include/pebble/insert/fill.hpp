@@ -50,6 +50,12 @@ struct fill_report {
   double mass = 0;        ///< [kg]
   double volume = 0;      ///< of the placed spheres [m^3]
   bool complete = false;  ///< the target was met
+
+  /// Writes or reads the report (checkpoints: core/archive.hpp).
+  template <class Archive>
+  void persist(Archive& a) {
+    a(particles, placed, mass, volume, complete);
+  }
 };
 
 namespace fill_detail {

@@ -22,6 +22,12 @@ class random_stream {
     return std::sqrt(-2.0 * std::log(u)) * std::cos(2 * 3.14159265358979323846 * v);
   }
 
+  /// Writes or reads the generator's state (checkpoints: core/archive.hpp).
+  template <class Archive>
+  void persist(Archive& a) {
+    a(engine_);
+  }
+
  private:
   std::mt19937_64 engine_;
 };

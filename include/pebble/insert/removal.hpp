@@ -68,6 +68,12 @@ class sink {
   }
   const removed_particles& removed() const noexcept { return removed_; }
 
+  /// Writes or reads the totals (checkpoints: core/archive.hpp).
+  template <class Archive>
+  void persist(Archive& a) {
+    a(removed_);
+  }
+
  private:
   Criterion criterion_;
   std::uint64_t interval_;

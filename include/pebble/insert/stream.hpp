@@ -91,6 +91,13 @@ class stream {
   /// Insertions at which the region could not take all that was due.
   std::size_t crowded() const noexcept { return crowded_; }
 
+  /// Writes or reads what the stream has done and its random state (checkpoints:
+  /// core/archive.hpp); the region, particles and schedule are the reader's.
+  template <class Archive>
+  void persist(Archive& a) {
+    a(random_, inserted_, crowded_);
+  }
+
  private:
   Region region_;
   Particles particles_;

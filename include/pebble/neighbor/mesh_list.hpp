@@ -11,6 +11,7 @@
 #include <pebble/neighbor/carry_history.hpp>
 #include <pebble/wall/mesh.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -92,6 +93,22 @@ class mesh_list {
     starts_.assign(1, 0);
     triangles_.clear();
     slots_.clear();
+  }
+
+  /// Writes or reads the candidates, their triangles and contact slots (checkpoints:
+  /// core/archive.hpp).
+  template <class Archive>
+  void persist(Archive& a) {
+    a(elements_, starts_, triangles_, slots_);
+    a.require(starts_.size() == elements_.size() + 1 && slots_.size() == elements_.size() &&
+                  starts_.front() == 0 && starts_.back() == triangles_.size() &&
+                  std::is_sorted(starts_.begin(), starts_.end()),
+              "a mesh's candidate lists do not fit together");
+  }
+  /// Whether every candidate names an element below `elements`.
+  bool names_elements_below(std::size_t elements) const noexcept {
+    return std::all_of(elements_.begin(), elements_.end(),
+                       [&](std::uint32_t e) { return e < elements; });
   }
 
   std::size_t size() const noexcept { return elements_.size(); }

@@ -85,6 +85,28 @@ class verlet_list {
     run(place);
   }
 
+  /// Writes or reads the pairs and their histories (checkpoints: core/archive.hpp); reading
+  /// checks that the rows are ascending and name elements below `elements` only afterwards
+  /// (names_elements_below).
+  template <class Archive>
+  void persist(Archive& a) {
+    a(row_begin_, neighbor_, history_);
+    a.require(neighbor_.size() == history_.size() &&
+                  (row_begin_.empty()
+                       ? neighbor_.empty()
+                       : row_begin_.front() == 0 && row_begin_.back() == neighbor_.size() &&
+                             std::is_sorted(row_begin_.begin(), row_begin_.end())),
+              "the pair list's rows do not fit together");
+  }
+  /// Whether every pair (i, j) has i < j < elements and the rows are no more than `elements`.
+  bool names_elements_below(std::size_t elements) const noexcept {
+    if (rows() > elements) return false;
+    for (std::uint32_t i = 0; i < rows(); ++i)
+      for (std::uint32_t s = row_begin_[i]; s < row_begin_[i + 1]; ++s)
+        if (neighbor_[s] <= i || neighbor_[s] >= elements) return false;
+    return true;
+  }
+
   std::size_t rows() const noexcept { return row_begin_.empty() ? 0 : row_begin_.size() - 1; }
   std::uint32_t row_begin(std::uint32_t i) const noexcept { return row_begin_[i]; }
   std::uint32_t row_end(std::uint32_t i) const noexcept { return row_begin_[i + 1]; }
@@ -94,14 +116,14 @@ class verlet_list {
   std::size_t size() const noexcept { return neighbor_.size(); }
 
   /// Renumbers the elements: element e becomes new_of_old[e] (a permutation covering at least
-  /// the listed rows; the pairs of elements renumbered to state::dropped are dropped). The pairs and their histories are kept, each in the row of its smaller
-  /// new index and in ascending order, so that the next build carries them over as if the list
-  /// had been built in the new numbering; a pair whose sides swap has its history mirrored
-  /// (History::mirror). Allocates; meant for the rare re-sorting of bodies.
+  /// the listed rows; the pairs of elements renumbered to state::dropped are dropped). The pairs
+  /// and their histories are kept, each in the row of its smaller new index and in ascending order,
+  /// so that the next build carries them over as if the list had been built in the new numbering; a
+  /// pair whose sides swap has its history mirrored (History::mirror). Allocates; meant for the
+  /// rare re-sorting of bodies.
   void renumber(const std::vector<std::uint32_t>& new_of_old) {
-    const auto n = static_cast<std::uint32_t>(
-        std::count_if(new_of_old.begin(), new_of_old.end(),
-                      [](std::uint32_t k) { return k != state::dropped; }));
+    const auto n = static_cast<std::uint32_t>(std::count_if(
+        new_of_old.begin(), new_of_old.end(), [](std::uint32_t k) { return k != state::dropped; }));
     std::vector<std::uint32_t> begin(n + 1, 0);
     const auto for_each_pair = [&](auto&& f) {
       for (std::uint32_t i = 0; i < rows(); ++i)

@@ -6,6 +6,7 @@
 #include <pebble/neighbor/candidate_order.hpp>
 #include <pebble/neighbor/carry_history.hpp>
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -45,6 +46,18 @@ class wall_list {
   void clear() noexcept {
     elements_.clear();
     history_.clear();
+  }
+
+  /// Writes or reads the candidates and their histories (checkpoints: core/archive.hpp).
+  template <class Archive>
+  void persist(Archive& a) {
+    a(elements_, history_);
+    a.require(elements_.size() == history_.size(), "a wall's candidates and histories differ");
+  }
+  /// Whether every candidate names an element below `elements`.
+  bool names_elements_below(std::size_t elements) const noexcept {
+    return std::all_of(elements_.begin(), elements_.end(),
+                       [&](std::uint32_t e) { return e < elements; });
   }
 
   std::size_t size() const noexcept { return elements_.size(); }

@@ -26,6 +26,12 @@ class at_time {
   }
   bool done() const noexcept { return done_; }
 
+  /// Writes or reads whether the action has run (checkpoints: core/archive.hpp).
+  template <class Archive>
+  void persist(Archive& a) {
+    a(done_);
+  }
+
  private:
   double time_;
   Action action_;

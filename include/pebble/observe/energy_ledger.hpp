@@ -75,6 +75,13 @@ class ledger_recorder {
 
   void add_rotation_drift(double energy) noexcept { totals_.rotation_drift += energy; }
   const energy_ledger& totals() const noexcept { return totals_; }
+
+  /// Writes or reads the totals and the last evaluation's contacts, which the next kick
+  /// accounts (checkpoints: core/archive.hpp).
+  template <class Archive>
+  void persist(Archive& a) {
+    a(totals_, records_);
+  }
   void reset_totals() noexcept { totals_ = {}; }
 
  private:

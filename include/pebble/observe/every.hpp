@@ -1,6 +1,7 @@
 #pragma once
 // every(interval, f): an observer for simulation::run that calls f(sim) at t = 0 and then each
 // time the simulated time has advanced by `interval`.
+#include <pebble/core/archive.hpp>
 #include <pebble/core/error.hpp>
 
 #include <type_traits>
@@ -27,6 +28,14 @@ class periodic {
   }
 
   F& observer() noexcept { return f_; }
+
+  /// Writes or reads when it calls next, and f's own state if f has any (checkpoints:
+  /// core/archive.hpp).
+  template <class Archive>
+  void persist(Archive& a) {
+    a(next_, calls_);
+    if constexpr (detail::self_persisting<F, Archive>) a(f_);
+  }
 
  private:
   double interval_;

@@ -3,6 +3,7 @@
 // body axis, overlapping or touching. The body is described by its axis alone, and its inertia
 // is I = I_t (1 - a a^T) + I_a a a^T, so the inverse is analytic and no quaternion is needed.
 // docs/physics/clumps.md.
+#include <pebble/core/archive.hpp>
 #include <pebble/core/error.hpp>
 #include <pebble/shape/detail/axial_union.hpp>
 #include <pebble/shape/element.hpp>
@@ -54,6 +55,14 @@ class axisymmetric_clump {
     pebble::detail::require_positive(where + ": transverse inertia per density",
                                      mass_.transverse_inertia);
     for (auto& e : elements_) e.offset -= mass_.centroid;
+  }
+
+  /// An empty description, only to read a checkpoint into (core/archive.hpp).
+  explicit axisymmetric_clump(pebble::detail::restoring_t) {}
+  /// Writes or reads the description as it was built (it is not checked again).
+  template <class Archive>
+  void persist(Archive& a) {
+    a(type_name_, elements_, model_, mass_);
   }
 
   const std::string& type_name() const noexcept { return type_name_; }

@@ -3,6 +3,7 @@
 // are those of the union, integrated numerically to a tolerance the caller sets (or supplied,
 // for instance from CT or CAD), and its body frame is the principal frame at the centroid.
 // docs/physics/clumps.md.
+#include <pebble/core/archive.hpp>
 #include <pebble/core/error.hpp>
 #include <pebble/shape/detail/union_integration.hpp>
 #include <pebble/shape/element.hpp>
@@ -51,6 +52,14 @@ class clump {
     pebble::detail::require_finite_vector(where() + " supplied centroid", supplied.centroid);
     check_supplied_inertia(supplied.inertia);
     set_frame(supplied, 0);
+  }
+
+  /// An empty description, only to read a checkpoint into (core/archive.hpp).
+  explicit clump(pebble::detail::restoring_t) {}
+  /// Writes or reads the description as it was built (it is not checked or integrated again).
+  template <class Archive>
+  void persist(Archive& a) {
+    a(type_name_, input_, body_, volume_, error_, centroid_, principal_, frame_);
   }
 
   const std::string& type_name() const noexcept { return type_name_; }

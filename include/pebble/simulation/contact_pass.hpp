@@ -43,30 +43,41 @@ class contact_pass {
   const Contact& contact_law() const noexcept { return contact_; }
   const Rolling& rolling_model() const noexcept { return rolling_; }
 
+  /// Writes or reads the laws' parameters and the overlap limit (checkpoints: core/archive.hpp).
+  template <class Archive>
+  void persist(Archive& a) {
+    a(contact_, rolling_, overlap_limit_);
+  }
+
   /// Overlaps above this fraction of the smaller radius are reported (validated by the caller).
   void overlap_limit(double fraction) noexcept { overlap_limit_ = fraction; }
   double overlap_limit() const noexcept { return overlap_limit_; }
 
-  /// Thread `lane`'s part of the pass: it zeroes the loads of its bodies, then adds the loads of
-  /// the neighbour-list rows and wall candidates of its elements; loads on later threads'
+  /// Share `lane`'s part of the pass: it zeroes the loads of its bodies, then adds the loads of
+  /// the neighbour-list rows and wall candidates of its elements; loads on later shares'
   /// bodies go to its spills. With Commit the histories advance by step.history_step; without,
-  /// they are read and left as they are.
+  /// they are read and left as they are. Returns the work done: the candidates visited plus
+  /// work_share::touching_work per touching contact.
   template <bool Commit, class Bodies, class PairList, class Walls, class Share, class Ledger>
-  void evaluate_share(Share& share, unsigned lane, load_step step, Bodies& bodies,
-                      PairList& pair_list, Walls& walls, const pair_table_type& pairs,
-                      Ledger& ledger) const {
+  double evaluate_share(Share& share, unsigned lane, load_step step, Bodies& bodies,
+                        PairList& pair_list, Walls& walls, const pair_table_type& pairs,
+                        Ledger& ledger) const {
     state::zero_loads(bodies.force.data(), bodies.torque.data(), share.bodies);
     const load_target out{bodies.force.data(), bodies.torque.data(), share.bodies.last,
                           &share.spills};
     const index_range rows{
         share.elements.first,
         std::min(share.elements.last, static_cast<std::uint32_t>(pair_list.rows()))};
+    std::uint64_t candidates = 0, touching = 0;
+    if (rows.first < rows.last)
+      candidates += pair_list.row_begin(rows.last) - pair_list.row_begin(rows.first);
     evaluate_pairs<Commit>(rows, out, share.pair_violation, lane, step, bodies, pair_list, pairs,
-                           ledger);
+                           ledger, touching);
     walls.for_each_set([&](auto& set) {
-      evaluate_walls<Commit>(set, share.elements, out, share.wall_violation, lane, step, bodies,
-                             pairs, ledger);
+      candidates += evaluate_walls<Commit>(set, share.elements, out, share.wall_violation, lane,
+                                           step, bodies, pairs, ledger, touching);
     });
+    return static_cast<double>(candidates) + Share::touching_work * static_cast<double>(touching);
   }
 
   /// Calls f(frame, pair constants, history, contact point, body_i, body_j) for every touching
@@ -365,7 +376,8 @@ class contact_pass {
   PEBBLE_HOT void evaluate_pairs(index_range rows, load_target out, overlap_violation& violation,
                                  [[maybe_unused]] unsigned lane, load_step step,
                                  const Bodies& bodies, PairList& pair_list,
-                                 const pair_table_type& pairs, Ledger& ledger) const {
+                                 const pair_table_type& pairs, Ledger& ledger,
+                                 std::uint64_t& touching) const {
     walk_pairs(
         bodies, pair_list, pairs, rows, &violation,
         [&](std::uint32_t slot) {
@@ -375,6 +387,7 @@ class contact_pass {
             const pair_entry& p, std::uint32_t bi, std::uint32_t bj, vec3& force_i,
             vec3& torque_i) {
           const contact_loads loads = resolve<Commit>(frame, p, pair_list.history(slot), step);
+          ++touching;
           force_i += loads.force_on_i;
           auto [torque_on_i, taken_from_j] = levers.torques(loads.force_on_i);  // j loses it
           torque_i += torque_on_i;
@@ -394,15 +407,20 @@ class contact_pass {
         });
   }
 
+  /// Returns the number of candidates visited.
   template <bool Commit, class Set, class Bodies, class Ledger>
-  PEBBLE_HOT void evaluate_walls(Set& set, index_range elements, const load_target& out,
-                                 overlap_violation& violation, [[maybe_unused]] unsigned lane,
-                                 load_step step, const Bodies& bodies, const pair_table_type& pairs,
-                                 Ledger& ledger) const {
+  PEBBLE_HOT std::uint64_t evaluate_walls(Set& set, index_range elements, const load_target& out,
+                                          overlap_violation& violation,
+                                          [[maybe_unused]] unsigned lane, load_step step,
+                                          const Bodies& bodies, const pair_table_type& pairs,
+                                          Ledger& ledger, std::uint64_t& touching) const {
+    std::uint64_t candidates = 0;
     for (std::size_t w = 0; w < set.walls.size(); ++w) {
       wall_load on_wall;
+      const index_range within = set.candidates[w].within(elements);
+      candidates += within.last - within.first;
       walk_wall<Commit>(
-          bodies, set, w, set.candidates[w].within(elements), &violation,
+          bodies, set, w, within, &violation,
           [&](history_type& history) {
             if constexpr (Commit) history = history_type{};
           },
@@ -410,6 +428,7 @@ class contact_pass {
               std::uint32_t b) {
             const pair_entry& p = pairs(bodies.material[b], set.material[w]);
             const contact_loads loads = resolve<Commit>(frame, p, history, step);
+            ++touching;
             out.force[b] += loads.force_on_i;
             out.torque[b] += where.arm.cross(loads.force_on_i);
             if constexpr (Rolling::active) out.torque[b] += loads.rolling.on_i;
@@ -423,6 +442,7 @@ class contact_pass {
           });
       set.thread_load[lane * set.walls.size() + w] = on_wall;
     }
+    return candidates;
   }
 
   /// The loads of one contact; with Commit its stored history advances, without it a copy does.

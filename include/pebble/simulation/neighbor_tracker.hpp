@@ -46,6 +46,13 @@ class neighbor_tracker {
   /// True until the lists are built for the current scene.
   bool stale() const noexcept { return stale_; }
 
+  /// Writes or reads the lists and their reference state (checkpoints: core/archive.hpp).
+  template <class Archive>
+  void persist(Archive& a) {
+    a(pairs_, reference_, moved_, skin_, wall_travel_, low_, high_, margin_, sort_interval_,
+      last_sort_, builds_, displacement_known_, stale_);
+  }
+
   const pair_list_type& pairs() const noexcept { return pairs_; }
   pair_list_type& pairs() noexcept { return pairs_; }
   std::uint64_t builds() const noexcept { return builds_; }

@@ -73,10 +73,16 @@ class scene_checks {
     const double d = w.signed_distance(x);
     const double overlap = radius - (Wall::two_sided ? std::abs(d) : d);
     if (overlap > limit * radius)
-      throw invalid_parameter(concat(where, " at (", x.x(), ", ", x.y(), ", ", x.z(), ") overlaps ",
-                                     Wall::name, " wall #", wall_index, " by ", overlap,
-                                     " m, more than the overlap limit ", limit, " times its radius ",
-                                     radius, "; allowed overlap range [0, ", limit * radius, "]"));
+      throw invalid_parameter(concat(
+          where, " at (", x.x(), ", ", x.y(), ", ", x.z(), ") overlaps ", Wall::name, " wall #",
+          wall_index, " by ", overlap, " m, more than the overlap limit ", limit,
+          " times its radius ", radius, "; allowed overlap range [0, ", limit * radius, "]"));
+  }
+
+  /// Writes or reads which materials particles and walls use (checkpoints: core/archive.hpp).
+  template <class Archive>
+  void persist(Archive& a) {
+    a(particle_materials_, wall_materials_);
   }
 
  private:

@@ -190,6 +190,36 @@ struct clump_bodies {
   std::unordered_multimap<std::size_t, std::uint32_t> type_of_digest;
   std::unordered_map<std::uint64_t, std::uint32_t> class_of_type_and_material;
 
+  /// Writes or reads the bodies, their elements and the types and classes (checkpoints:
+  /// core/archive.hpp); reading rebuilds the lookups of types and classes and checks that the
+  /// arrays fit together.
+  template <class Archive>
+  void persist(Archive& a) {
+    a(position, velocity, angular_momentum, angular_velocity, orientation, force, torque, previous,
+      drifted, inverse_mass, material, body_class, element_begin, element_position, element_radius,
+      element_body, classes);
+    std::uint64_t type_count = types.size();
+    a(type_count);
+    if constexpr (Archive::loading) {
+      types.clear();
+      for (std::uint64_t k = 0; k < type_count; ++k) {
+        type_record t{Shape(pebble::detail::restoring), {}, {}};
+        a(t.shape, t.offsets, t.radii);
+        types.push_back(std::move(t));
+      }
+      check_restored(a);
+      type_of_digest.clear();
+      class_of_type_and_material.clear();
+      for (std::uint32_t t = 0; t < types.size(); ++t)
+        type_of_digest.emplace(digest_of(types[t].shape), t);
+      for (std::uint32_t c = 0; c < classes.size(); ++c)
+        class_of_type_and_material.emplace(
+            std::uint64_t{classes[c].type} << 32 | classes[c].material, c);
+    } else {
+      for (type_record& t : types) a(t.shape, t.offsets, t.radii);
+    }
+  }
+
   std::size_t size() const noexcept { return position.size(); }
   index_range all() const noexcept { return {0, static_cast<std::uint32_t>(size())}; }
   std::size_t element_count() const noexcept { return element_position.size(); }
@@ -226,8 +256,7 @@ struct clump_bodies {
 
   /// The class of `shape` in a material of `density`, adding type and class when new.
   std::uint32_t intern(const Shape& shape, std::uint32_t mat, double density) {
-    const std::size_t digest =
-        std::hash<std::string>{}(shape.type_name()) ^ std::hash<double>{}(shape.volume());
+    const std::size_t digest = digest_of(shape);
     auto type = static_cast<std::uint32_t>(types.size());
     for (auto [it, end] = type_of_digest.equal_range(digest); it != end; ++it)
       if (types[it->second].shape == shape) type = it->second;
@@ -422,6 +451,41 @@ struct clump_bodies {
   }
 
   void keep_previous_loads() noexcept { state::keep_previous_loads(force, torque, previous); }
+
+ private:
+  static std::size_t digest_of(const Shape& shape) {
+    return std::hash<std::string>{}(shape.type_name()) ^ std::hash<double>{}(shape.volume());
+  }
+
+  /// Refuses restored arrays that do not describe one set of bodies.
+  template <class Archive>
+  void check_restored(const Archive& a) const {
+    const std::size_t n = position.size(), elements = element_position.size();
+    bool same = velocity.size() == n && angular_momentum.size() == n &&
+                angular_velocity.size() == n && orientation.size() == n && force.size() == n &&
+                torque.size() == n && inverse_mass.size() == n && material.size() == n &&
+                body_class.size() == n && element_begin.size() == n + 1 &&
+                element_radius.size() == elements && element_body.size() == elements;
+    if constexpr (KeepPreviousLoads)
+      same = same && previous.force.size() == n && previous.torque.size() == n &&
+             drifted.motion.size() == n;
+    a.require(same, "the clumps' arrays differ in length");
+    a.require(element_begin.front() == 0 && element_begin.back() == elements,
+              "the clumps' element ranges do not cover the elements");
+    for (const class_record& c : classes)
+      a.require(c.type < types.size(), "a class names a type that does not exist");
+    for (const type_record& t : types)
+      a.require(t.offsets.size() == t.radii.size(), "a type's offsets and radii differ in count");
+    for (std::uint32_t b = 0; b < n; ++b) {
+      a.require(body_class[b] < classes.size(), "a clump names a class that does not exist");
+      a.require(element_begin[b] <= element_begin[b + 1] &&
+                    element_begin[b + 1] - element_begin[b] ==
+                        types[classes[body_class[b]].type].radii.size(),
+                "a clump's elements do not match its type");
+      for (std::uint32_t e = element_begin[b]; e < element_begin[b + 1]; ++e)
+        a.require(element_body[e] == b, "an element names another body");
+    }
+  }
 };
 
 template <class Rotation, bool KeepPreviousLoads>

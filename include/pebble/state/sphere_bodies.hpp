@@ -19,6 +19,11 @@ namespace pebble::state {
 template <bool Keep>
 struct previous_loads {
   std::vector<vec3> force, torque;
+
+  template <class Archive>
+  void persist(Archive& a) {
+    a(force, torque);
+  }
 };
 template <>
 struct previous_loads<false> {};
@@ -34,6 +39,11 @@ struct drift_motion {
 template <bool Keep>
 struct drift_velocities {
   std::vector<drift_motion> motion;
+
+  template <class Archive>
+  void persist(Archive& a) {
+    a(motion);
+  }
 
   /// Stores body i's drift velocities member by member: assigning a braced drift_motion built
   /// a temporary and copied it (2 % of the instructions of a step of bench/lammps/'s pour).
@@ -99,6 +109,21 @@ struct sphere_bodies {
   static constexpr bool has_orientation = false;
   /// Whether the drift velocities are kept apart from the velocities (see drift_velocities).
   static constexpr bool separate_drift = KeepPreviousLoads;
+
+  /// Writes or reads the bodies (checkpoints: core/archive.hpp).
+  template <class Archive>
+  void persist(Archive& a) {
+    a(position, velocity, angular_velocity, force, torque, previous, drifted, radius, inverse_mass,
+      inverse_inertia, material);
+    const std::size_t n = position.size();
+    bool same = velocity.size() == n && angular_velocity.size() == n && force.size() == n &&
+                torque.size() == n && radius.size() == n && inverse_mass.size() == n &&
+                inverse_inertia.size() == n && material.size() == n;
+    if constexpr (KeepPreviousLoads)
+      same = same && previous.force.size() == n && previous.torque.size() == n &&
+             drifted.motion.size() == n;
+    a.require(same, "the spheres' arrays differ in length");
+  }
 
   std::size_t size() const noexcept { return position.size(); }
   index_range all() const noexcept { return {0, static_cast<std::uint32_t>(size())}; }

@@ -42,6 +42,20 @@ struct mesh {
   mat3 rotation = mat3::Identity();  ///< the pose: x = rotation x_mesh + offset
   vec3 offset = vec3::Zero();        ///< [m]
 
+  /// Writes or reads the pose (checkpoints: core/archive.hpp). The triangles are the reader's
+  /// own mesh, which must have as many as the writer's.
+  template <class Archive>
+  void persist(Archive& a) {
+    const std::uint64_t own = geometry ? geometry->triangles() : 0;
+    std::uint64_t triangles = own;
+    a(triangles, rotation, offset);
+    if constexpr (Archive::loading)
+      if (triangles != own)
+        a.fail(pebble::detail::concat("a mesh wall had ", triangles,
+                                      " triangles, the simulation's has ", own,
+                                      ": add the same mesh before loading"));
+  }
+
   void prepare(std::string_view where) const {
     if (!geometry) throw invalid_parameter(pebble::detail::concat(where, " has no triangles"));
   }

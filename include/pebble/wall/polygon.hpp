@@ -90,6 +90,12 @@ struct polygon {
   /// The plate's unit normal (the outline runs counter-clockwise about it); set by prepare.
   const vec3& normal() const noexcept { return normal_; }
 
+  /// Writes or reads the outline as it has moved (checkpoints: core/archive.hpp).
+  template <class Archive>
+  void persist(Archive& a) {
+    a(vertices, conveyor, normal_);
+  }
+
   /// The plate, for output.
   void tessellate(surface_mesh& mesh, const display_bounds&) const { mesh.add_convex(vertices); }
 
