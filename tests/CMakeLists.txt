@@ -53,6 +53,7 @@ foreach(source IN LISTS fail_sources)
 endforeach()
 pebble_add_test(test_output SOURCES io/output.cpp LABELS io)
 pebble_add_test(test_checkpoint SOURCES io/checkpoint.cpp LABELS io)
+pebble_add_test(test_bad_input SOURCES core/bad_input_battery.cpp LABELS core)
 
 # Host projects consuming pebble: installed package, add_subdirectory, FetchContent.
 foreach(mode find_package add_subdirectory fetch_content)
@@ -105,15 +106,23 @@ add_test(NAME policy_doc_matches
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/policy/doc_matches.cmake)
 set_tests_properties(policy_doc_matches PROPERTIES LABELS static)
 
-# The STL reader under AddressSanitizer and UndefinedBehaviorSanitizer, fed mutated files.
-add_executable(fuzz_stl_reader fuzz/stl_reader_fuzz.cpp)
-target_link_libraries(fuzz_stl_reader PRIVATE pebble::pebble)
-pebble_strict_warnings(fuzz_stl_reader)
-target_compile_options(fuzz_stl_reader PRIVATE -O1 -g -fsanitize=address,undefined
-                                               -fno-sanitize-recover=all)
-target_link_options(fuzz_stl_reader PRIVATE -fsanitize=address,undefined)
-add_test(NAME fuzz_stl_reader COMMAND fuzz_stl_reader 50000 1)
-set_tests_properties(fuzz_stl_reader PROPERTIES LABELS fuzz)
+# Every file reader under AddressSanitizer and UndefinedBehaviorSanitizer, fed mutated files
+# (tests/fuzz/mutate.hpp) for a bounded number of inputs. The checkpoint fuzzer instantiates a
+# whole simulator: -O0 compiles it in a fraction of the time -O1 takes under the sanitizers.
+function(pebble_add_fuzzer name source optimisation inputs)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE pebble::pebble)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  pebble_strict_warnings(${name})
+  target_compile_options(${name} PRIVATE ${optimisation} -g -fsanitize=address,undefined
+                                         -fno-sanitize-recover=all)
+  target_link_options(${name} PRIVATE -fsanitize=address,undefined)
+  add_test(NAME ${name} COMMAND ${name} ${inputs} 1)
+  set_tests_properties(${name} PROPERTIES LABELS fuzz)
+endfunction()
+pebble_add_fuzzer(fuzz_stl_reader fuzz/stl_reader_fuzz.cpp -O1 50000)
+pebble_add_fuzzer(fuzz_clump_file fuzz/clump_file_fuzz.cpp -O1 50000)
+pebble_add_fuzzer(fuzz_checkpoint fuzz/checkpoint_fuzz.cpp -O0 5000)
 pebble_add_test(test_size_distribution SOURCES insert/size_distribution.cpp LABELS insert)
 pebble_add_test(test_fill SOURCES insert/fill.cpp LABELS insert)
 pebble_add_test(test_clump_fill SOURCES insert/clump_fill.cpp LABELS insert)

@@ -4,10 +4,13 @@
 // observables, a side-view picture (SVG), and times itself.
 //
 //   example_01_pour [--particles N] [--time seconds] [--out directory]
+//                   [--checkpoint-minutes M] [--resume]
+// Ctrl-C writes a checkpoint and ends; --resume continues from it (common/checkpointed_run.hpp).
 #include <pebble/pebble.hpp>
 
 #include <algorithm>
 #include <chrono>
+#include <common/checkpointed_run.hpp>
 #include <common/run_options.hpp>
 #include <common/side_view.hpp>
 #include <cstdio>
@@ -65,8 +68,9 @@ int main(int argc, char** argv) {
   sim.skin(0.1 * d);
 
   const auto start = std::chrono::steady_clock::now();
-  sim.run(opt.time, pebble::every(0.05, pebble::io::vtk_writer{opt.out / "pour"}),
-          pebble::every(0.01, pebble::io::csv_writer{opt.out / "observables.csv"}));
+  auto frames = pebble::every(0.05, pebble::io::vtk_writer{opt.out / "pour"});
+  auto series = pebble::every(0.01, pebble::io::csv_writer{opt.out / "observables.csv"});
+  examples::run_checkpointed(sim, opt, frames, series);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 

@@ -22,6 +22,7 @@
 #include <pebble/simulation/estimates.hpp>
 #include <pebble/simulation/failure_reports.hpp>
 #include <pebble/simulation/neighbor_tracker.hpp>
+#include <pebble/simulation/runaway_guard.hpp>
 #include <pebble/simulation/scene_checks.hpp>
 #include <pebble/simulation/system.hpp>
 #include <pebble/simulation/work_split.hpp>
@@ -187,6 +188,7 @@ class simulation {
   void gravity(const vec3& g) {
     detail::require_finite_vector("gravity", g);
     gravity_ = g;
+    pending_.speed_scale = true;
   }
   const vec3& gravity() const noexcept { return gravity_; }
 
@@ -611,8 +613,8 @@ class simulation {
   /// split anew and the sums run in another order.
   template <class Archive>
   void persist(Archive& a) {
-    a(materials_, pass_, pairs_, bodies_, neighbors_, walls_, ledger_, checks_, work_, gravity_,
-      dt_, time_, ledger_initial_kinetic_, steps_, pending_);
+    a(materials_, pass_, pairs_, bodies_, neighbors_, walls_, ledger_, checks_, work_, guard_,
+      gravity_, dt_, time_, ledger_initial_kinetic_, steps_, pending_);
     numbering_.persist(a, bodies_.size());
     if constexpr (Archive::loading) {
       const std::size_t mats = materials_.size(), elements = bodies_.element_count();
@@ -708,8 +710,12 @@ class simulation {
     pending_.overlap_check = true;
     state_changed();
   }
-  /// Velocities changed: the ledger restarts (its balance starts from the kinetic energy).
-  void state_changed() noexcept { pending_.ledger_restart = true; }
+  /// Velocities changed: the ledger restarts (its balance starts from the kinetic energy), and
+  /// the runaway guard takes the new speeds as its scale.
+  void state_changed() noexcept {
+    pending_.ledger_restart = true;
+    pending_.speed_scale = true;
+  }
 
   void warn(const std::string& message) const {
     if (warn_)
@@ -734,8 +740,13 @@ class simulation {
       if (neighbors_.stale()) rebuild_lists();
       bodies_.refresh_angular_velocities();
       evaluate_loads<false>({dt_, 0.0});
-      if (pending_.overlap_check) warn_deep_overlaps();
+      if (pending_.overlap_check) guard_.release(survey_overlaps());
       pending_.overlap_check = false;
+    }
+    if (pending_.speed_scale) {
+      guard_.restart(bodies_);
+      if (!neighbors_.stale()) guard_.bound(bodies_, walls_, neighbors_, gravity_, dt_);
+      pending_.speed_scale = false;
     }
     if (pending_.ledger_restart) {
       if constexpr (has_energy_ledger) {
@@ -754,19 +765,24 @@ class simulation {
     if (neighbors_.rebuild(bodies_, walls_, numbering_, steps_, work_))
       work_.forget_work();  // counted in the old order
     share_work();
+    guard_.bound(bodies_, walls_, neighbors_, gravity_, dt_);
   }
 
-  /// Warns, once per scene change, of contacts that start deeper than deep_overlap times R*
-  /// (bodies placed into each other): released, the spring's energy parts them at about
-  /// sqrt(2 U / m*), which the warning gives for the deepest.
-  void warn_deep_overlaps() const {
+  /// Surveys the contacts once per scene change: returns the fastest speed a released spring
+  /// would part its pair at, sqrt(2 U / m*) (a scale for the runaway guard), and warns of
+  /// contacts that start deeper than deep_overlap times R* (bodies placed into each other),
+  /// giving that speed for the deepest.
+  double survey_overlaps() const {
     static constexpr double deep_overlap = 0.05;
     std::size_t deep = 0;
-    double worst = 0, speed = 0;
+    double worst = 0, speed = 0, fastest = 0;
     std::uint32_t first = 0, second = 0;
     const contact_law& law = pass_.contact_law();
     visit_touching([&](const detail::contact_frame& f, const pair_entry& p, const history_type&,
                        const vec3&, std::uint32_t i, std::uint32_t j) {
+      const contact::geometry g = detail::geometry_of<separate_drift>(f, 0.0);
+      const double release = std::sqrt(2 * law.normal_energy(g, p.contact) / f.effective_mass);
+      fastest = std::max(fastest, release);
       const double depth = f.overlap / f.effective_radius;
       if (!(depth > deep_overlap)) return;
       ++deep;
@@ -774,10 +790,9 @@ class simulation {
       worst = depth;
       first = i;
       second = j;
-      const contact::geometry g = detail::geometry_of<separate_drift>(f, 0.0);
-      speed = std::sqrt(2 * law.normal_energy(g, p.contact) / f.effective_mass);
+      speed = release;
     });
-    if (deep == 0) return;
+    if (deep == 0) return fastest;
     const std::string other = second == detail::contact_record::wall
                                   ? std::string("a wall")
                                   : detail::concat("particle #", numbering_.particle_at(second));
@@ -786,6 +801,7 @@ class simulation {
                         numbering_.particle_at(first), " with ", other, ", by ", worst,
                         " of it: released, its spring would part them at about ", speed,
                         " m/s (place the bodies apart, or let them settle with a small step)"));
+    return fastest;
   }
 
   /// The whole steps of dt in `duration` (rounded), refused naming `what` when negative or more
@@ -811,11 +827,12 @@ class simulation {
   }
 
   /// Rebuilds the lists when the tracker says they are due; stops the run if the state has
-  /// become non-finite.
+  /// become non-finite or a body runs away (simulation/runaway_guard.hpp).
   void refresh_neighbors() {
     using verdict = typename neighbor_tracker_type::verdict;
     const verdict v = neighbors_.check(bodies_);
     if (v == verdict::non_finite) detail::report_non_finite(bodies_, numbering_, now());
+    if (guard_.exceeded(neighbors_.motion())) guard_.report(bodies_, numbering_, now(), dt_);
     if (v == verdict::rebuild) rebuild_lists();
   }
 
@@ -874,6 +891,7 @@ class simulation {
     bool ledger_restart = true;   ///< restart the energy ledger
     bool time_step_check = true;  ///< compare the time step with the Rayleigh time
     bool overlap_check = true;    ///< look for contacts the scene change made deep
+    bool speed_scale = true;      ///< the runaway guard's scale: the speeds as they are set
   };
 
   materials materials_;
@@ -886,6 +904,7 @@ class simulation {
   detail::particle_numbering numbering_;  ///< particle indices against storage slots
   work_split_type work_;  ///< threads: the team (none for one thread), the shares, the spills
   detail::scene_checks checks_;
+  detail::runaway_guard guard_;
   std::function<void(const std::string&)> warn_;
   vec3 gravity_ = vec3::Zero();
   double dt_ = 0;

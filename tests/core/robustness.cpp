@@ -1,7 +1,8 @@
 // Defects found by feeding pebble hostile input, each pinned by a test that failed before its
 // fix: generators and clumps that accepted impossible shapes, writers that ignored failed
-// writes, numbers written and read in the program's locale, an overflow that named nothing, and
-// run lengths and settings that overflowed or wrapped silently.
+// writes, numbers written and read in the program's locale, an overflow that named nothing, run
+// lengths and settings that overflowed or wrapped silently, and energy that grew without bound
+// while nothing overlapped deeply.
 #include <pebble/clumps.hpp>
 #include <pebble/io/clump_file.hpp>
 #include <pebble/io/series_writer.hpp>
@@ -17,6 +18,7 @@
 #include <sstream>
 #include <support/bundle.hpp>
 #include <support/errors.hpp>
+#include <support/packed_box.hpp>
 #include <support/scenes.hpp>
 
 using namespace pebble;
@@ -190,4 +192,63 @@ TEST_CASE("bodies placed deep into each other draw a warning with the speed they
   CHECK(std::stod(warnings[0].substr(at)) == doctest::Approx(speed).epsilon(0.02));
   sim.step();
   CHECK(warnings.size() == 1);  // once per scene change
+}
+
+TEST_CASE("energy that grows without a deep overlap stops the run, naming the particle") {
+  const test::glass_and_wall m;
+  SUBCASE("viscous rolling past its step limit") {
+    // A sphere resting on the floor, spinning: mu_r F_n R*^2 dt / I is about 24 here, so each
+    // step multiplies the spin by about -23 (stable below 2); the overlap never deepens.
+    materials mats = m.mats;
+    mats.pair(m.glass, m.steel, {.restitution = 0.5, .friction = 0.3, .rolling_friction = 1e5});
+    simulation<test::bundle<contact::hertz_mindlin, rolling::viscous>> sim(mats);
+    sim.add_wall(wall::plane{}, m.steel);
+    sim.add(shape::sphere{0.005}, m.glass, {0, 0, 0.005}, vec3::Zero(), {0, 1, 0});
+    sim.gravity({0, 0, -9.81});
+    sim.time_step(1e-5);
+    sim.on_warning([](const std::string&) {});
+    const std::string message =
+        test::message_of<simulation_error>([&] { sim.run(1000 * sim.time_step()); });
+    CHECK(contains(message, "runaway speed at step "));
+    CHECK(contains(message, "particle #0"));
+    CHECK(contains(message, "rolling model"));
+    CHECK(sim.steps() < 20);
+  }
+  SUBCASE("a stiff Hookean bed at the Rayleigh step under symplectic Euler") {
+    // Columns of spheres resting on the floor, with a stiffness (design speed 10 m/s) for which
+    // the Rayleigh step is past symplectic Euler's limit: the contacts gain a little energy
+    // each step, for thousands of steps, without deepening (before the guard, it ran on).
+    simulation<test::bundle<contact::hookean, rolling::none, integrate::symplectic_euler>> sim(
+        m.mats, contact::hookean{.design_speed = 10});
+    sim.add_wall(wall::plane{}, m.steel);
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j)
+        for (int k = 0; k < 5; ++k)
+          sim.add(shape::sphere{0.005}, m.glass, {0.0101 * i, 0.0101 * j, 0.005 + 0.00999 * k});
+    sim.gravity({0, 0, -9.81});
+    sim.on_warning([](const std::string&) {});
+    sim.time_step(sim.rayleigh_time_step());
+    const std::string message =
+        test::message_of<simulation_error>([&] { sim.run(100000 * sim.time_step()); });
+    CHECK(contains(message, "runaway speed at step "));
+    CHECK(contains(message, "particle #"));
+    CHECK(sim.steps() > 1000);  // slow growth, not an overlap at the first steps
+  }
+}
+
+TEST_CASE("bodies millions of metres apart run: the neighbour grid stays bounded") {
+  // The grid's cell counts were converted to int unchecked: 5e6 m / 2 mm cells overflowed
+  // (undefined behaviour; std::length_error in a release build).
+  const test::glass_and_wall m;
+  for (const double apart : {5e6, 1e300}) {
+    simulation<test::bundle<>> sim(m.mats);
+    sim.add(shape::sphere{0.0005}, m.glass, {0, 0, 0}, {1, 0, 0});
+    sim.add(shape::sphere{0.0005}, m.glass, {apart, 0, 0}, {-1, 0, 0});
+    sim.add(shape::sphere{0.0005}, m.glass, {0.0015, 0, 0});  // hit by the first
+    sim.time_step(1e-6);
+    sim.run(2000 * sim.time_step());
+    INFO("apart = ", apart);
+    CHECK(sim.velocity({2}).x() > 0.5);  // the collision was found
+    CHECK(sim.position({1}).x() == doctest::Approx(apart - 2000 * 1e-6));
+  }
 }

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <fuzz/mutate.hpp>
 #include <random>
 #include <string>
 #include <vector>
@@ -38,49 +39,18 @@ std::string binary_file() {
   return out;
 }
 
-std::string mutate(std::string s, std::mt19937_64& rng) {
-  std::uniform_int_distribution<int> byte(0, 255), kind(0, 7);
-  const auto at = [&] {
-    return std::uniform_int_distribution<std::size_t>(0, s.empty() ? 0 : s.size() - 1)(rng);
-  };
-  const int edits = 1 + static_cast<int>(rng() % 4);
-  for (int e = 0; e < edits; ++e) {
-    switch (kind(rng)) {
-      case 0:
-        if (!s.empty()) s[at()] = static_cast<char>(byte(rng));
-        break;
-      case 1:
-        if (!s.empty()) s[at()] ^= static_cast<char>(1 << (rng() % 8));
-        break;
-      case 2:
-        s.insert(s.begin() + static_cast<std::ptrdiff_t>(s.empty() ? 0 : at()),
-                 static_cast<char>(byte(rng)));
-        break;
-      case 3:
-        if (!s.empty()) s.erase(at(), 1 + rng() % 8);
-        break;
-      case 4:
-        s.resize(s.empty() ? 0 : at());
-        break;
-      case 5:
-        if (s.size() >= 84) {  // a binary count that disagrees, or agrees with a cut file
-          const auto count = static_cast<std::uint32_t>(rng() % 2 ? rng() : (s.size() - 84) / 50);
-          std::memcpy(s.data() + 80, &count, 4);
-        }
-        break;
-      case 6: {  // a number rewritten: huge, tiny, not finite, or not a number
-        static const char* words[] = {"1e308", "-1e308", "1e-320", "nan",
-                                      "inf",   "0x1p3",  "--1",    "1e99999"};
-        const std::size_t p = s.find("vertex");
-        if (p != std::string::npos && p + 7 < s.size()) s.replace(p + 7, 1, words[rng() % 8]);
-        break;
-      }
-      default:
-        s += s.substr(0, at());
-        break;  // repeated content
-    }
+/// The STL-specific edits: a binary count that disagrees (or agrees with a cut file), or a
+/// number rewritten huge, tiny, not finite or not a number.
+void stl_edit(std::string& s, std::mt19937_64& rng) {
+  if (rng() % 2 && s.size() >= 84) {
+    const auto count = static_cast<std::uint32_t>(rng() % 2 ? rng() : (s.size() - 84) / 50);
+    std::memcpy(s.data() + 80, &count, 4);
+    return;
   }
-  return s;
+  static const char* words[] = {"1e308", "-1e308", "1e-320", "nan",
+                                "inf",   "0x1p3",  "--1",    "1e99999"};
+  const std::size_t p = s.find("vertex");
+  if (p != std::string::npos && p + 7 < s.size()) s.replace(p + 7, 1, words[rng() % 8]);
 }
 
 }  // namespace
@@ -91,7 +61,7 @@ int main(int argc, char** argv) {
   const std::vector<std::string> seeds{ascii_file(), binary_file()};
   long parsed = 0, refused = 0;
   for (long i = 0; i < inputs; ++i) {
-    const std::string input = mutate(seeds[i % 2], rng);
+    const std::string input = pebble::fuzz::mutate(seeds[i % 2], rng, stl_edit);
     try {
       const pebble::io::stl_triangles t = pebble::io::parse_stl(input, "fuzz input");
       if (!t.triangles.empty()) pebble::wall::mesh(t.vertices, t.triangles, "fuzz input");

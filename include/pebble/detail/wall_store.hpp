@@ -60,7 +60,10 @@ struct wall_set {
         a.fail(pebble::detail::concat("it holds ", count, " walls of kind ", Kind::name,
                                       ", the simulation ", walls.size(),
                                       "; add the same walls before loading"));
-    a(walls, material, load, candidates, drive, removed, enabled);
+    for (Kind& w : walls)
+      a(w);  // in place: the count is the reader's, and a kind may have no
+             // default state
+    a(material, load, candidates, drive, removed, enabled);
     a.require(material.size() == count && load.size() == count && candidates.size() == count &&
                   drive.size() == count && removed.size() == count && enabled.size() == count,
               "a wall kind's arrays differ in length");

@@ -127,21 +127,13 @@ void save_checkpoint(const Sim& sim, const std::filesystem::path& file,
   checkpoint_detail::write_atomically(file, bytes);
 }
 
-/// Replaces the state of `sim` and of each observer by what `file` holds (written by
-/// save_checkpoint with as many observers, of the same kinds, in the same order). `sim` must be
-/// of the same bundle and hold the same walls with the same kinds of motion (their functions
-/// are code, which a file cannot hold); its particles are replaced. Throws invalid_parameter
-/// naming the file for a missing, foreign, truncated, corrupted or mismatched file, leaving
-/// `sim` and the observers as they were.
+/// load_checkpoint from the bytes of a file already read (`name` names them in errors).
 template <class Sim, class... Observers>
-void load_checkpoint(Sim& sim, const std::filesystem::path& file, Observers&... observers) {
-  const std::string name = file.string();
+void load_checkpoint_bytes(Sim& sim, std::string_view bytes, const std::string& name,
+                           Observers&... observers) {
   const auto refuse = [&](const std::string& why) {
     throw invalid_parameter(pebble::detail::concat("checkpoint ", name, ": ", why));
   };
-  std::ifstream in(file, std::ios::binary);
-  if (!in) refuse("cannot be opened");
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   std::string_view rest = bytes;
   const auto take = [&](std::size_t size, const char* what) {
     if (rest.size() < size) refuse(pebble::detail::concat("it ends within its ", what));
@@ -205,6 +197,22 @@ void load_checkpoint(Sim& sim, const std::filesystem::path& file, Observers&... 
   sim = std::move(staged);
   k = 0;
   ((read_into(observers, parts[k]), ++k), ...);
+}
+
+/// Replaces the state of `sim` and of each observer by what `file` holds (written by
+/// save_checkpoint with as many observers, of the same kinds, in the same order). `sim` must be
+/// of the same bundle and hold the same walls with the same kinds of motion (their functions
+/// are code, which a file cannot hold); its particles are replaced. Throws invalid_parameter
+/// naming the file for a missing, foreign, truncated, corrupted or mismatched file, leaving
+/// `sim` and the observers as they were.
+template <class Sim, class... Observers>
+void load_checkpoint(Sim& sim, const std::filesystem::path& file, Observers&... observers) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in)
+    throw invalid_parameter(
+        pebble::detail::concat("checkpoint ", file.string(), ": cannot be opened"));
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  load_checkpoint_bytes(sim, bytes, file.string(), observers...);
 }
 
 }  // namespace pebble::io

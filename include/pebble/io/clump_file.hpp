@@ -18,11 +18,17 @@
 
 namespace pebble::io {
 
-/// The elements of a clump file. Throws invalid_parameter naming the file and the line for a
-/// line that is not four finite numbers or whose radius is not in (0, inf).
-inline std::vector<shape::element> read_clump_elements(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  if (!in) throw invalid_parameter("clump file '" + file.string() + "' cannot be opened");
+/// Most elements read_clump_elements accepts by default: the union's mass integration visits
+/// every element per grid cell (docs/benchmarks.md: 3000 elements take 24 s at the default
+/// tolerance), and a clump of more spheres than this is better meshed or split.
+inline constexpr std::size_t default_max_clump_elements = 1000;
+
+/// The elements of clump file text read from `in` (`name` names it in errors). Throws
+/// invalid_parameter naming it and the line for a line that is not four finite numbers, whose
+/// radius is not in (0, inf), or beyond `max_elements` elements.
+inline std::vector<shape::element> parse_clump_elements(
+    std::istream& in, const std::string& name,
+    std::size_t max_elements = default_max_clump_elements) {
   std::vector<shape::element> elements;
   std::string line;
   for (int number = 1; std::getline(in, line); ++number) {
@@ -32,7 +38,7 @@ inline std::vector<shape::element> read_clump_elements(const std::filesystem::pa
     double v[4];
     int count = 0;
     std::string word;
-    const std::string at = detail::concat("clump file '", file.string(), "' line ", number);
+    const std::string at = detail::concat(name, " line ", number);
     while (fields >> word) {
       if (count == 4) throw invalid_parameter(at + ": more than four numbers; expected 'x y z r'");
       if (!parse_number(word, v[count]))
@@ -43,11 +49,23 @@ inline std::vector<shape::element> read_clump_elements(const std::filesystem::pa
       throw invalid_parameter(
           detail::concat(at, ": ", count, " numbers; expected four, 'x y z r'"));
     detail::require_positive(at + " radius", v[3]);
+    if (elements.size() == max_elements)
+      throw invalid_parameter(detail::concat(at, ": more than ", max_elements,
+                                             " elements; allowed range [1, ", max_elements,
+                                             "] (max_elements)"));
     elements.push_back({vec3(v[0], v[1], v[2]), v[3]});
   }
-  if (elements.empty())
-    throw invalid_parameter("clump file '" + file.string() + "' has no elements");
+  if (elements.empty()) throw invalid_parameter(name + " has no elements");
   return elements;
+}
+
+/// The elements of a clump file (see parse_clump_elements); also refused when it cannot be
+/// opened.
+inline std::vector<shape::element> read_clump_elements(
+    const std::filesystem::path& file, std::size_t max_elements = default_max_clump_elements) {
+  std::ifstream in(file);
+  if (!in) throw invalid_parameter("clump file '" + file.string() + "' cannot be opened");
+  return parse_clump_elements(in, "clump file '" + file.string() + "'", max_elements);
 }
 
 /// A clump type from a file (mass properties integrated to `tolerance`).

@@ -4,6 +4,7 @@
 #include <pebble/io/text_io.hpp>
 #include <pebble/observe/observables.hpp>
 
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -18,7 +19,10 @@ class csv_writer {
 
   template <class Simulation>
   void operator()(const Simulation& sim) {
-    if (!out_) open(Simulation::has_energy_ledger);
+    if (resume_at_)
+      reopen();
+    else if (!out_)
+      open(Simulation::has_energy_ledger);
     const observables o = observe(sim);
     std::ostream& out = *out_;
     out << o.time << ',' << o.kinetic_translational << ',' << o.kinetic_rotational;
@@ -32,9 +36,25 @@ class csv_writer {
     }
     out << '\n';
     check_written(out, file_, "csv_writer");
+    written_ = static_cast<std::uint64_t>(out.tellp());
+  }
+
+  /// Writes or reads how much of the file was written (checkpoints: core/archive.hpp): a run
+  /// resumed from a checkpoint cuts the file there (dropping rows written after it by the run
+  /// that was interrupted) and appends.
+  template <class Archive>
+  void persist(Archive& a) {
+    a(written_);
+    if constexpr (Archive::loading) resume_at_ = written_ > 0;
   }
 
  private:
+  void reopen() {
+    std::filesystem::resize_file(file_, written_);
+    out_ = std::make_shared<std::ofstream>(open_output(file_, "csv_writer", 12, std::ios::app));
+    resume_at_ = false;
+  }
+
   void open(bool ledger) {
     out_ = std::make_shared<std::ofstream>(open_output(file_, "csv_writer"));
     *out_ << "time,kinetic_translational,kinetic_rotational,momentum_x,momentum_y,momentum_z,"
@@ -48,6 +68,8 @@ class csv_writer {
 
   std::filesystem::path file_;
   std::shared_ptr<std::ofstream> out_;  // shared so that the writer stays copyable
+  std::uint64_t written_ = 0;           ///< bytes of the file after the last row
+  bool resume_at_ = false;              ///< append from written_ at the next row
 };
 
 }  // namespace pebble::io

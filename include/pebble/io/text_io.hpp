@@ -18,12 +18,14 @@
 
 namespace pebble::io {
 
-/// Opens `file` for writing (its directory created), in the classic locale with `precision`
-/// significant digits; throws std::runtime_error naming `what` and the file if it cannot.
+/// Opens `file` for writing (its directory created; `mode` std::ios::app appends), in the
+/// classic locale with `precision` significant digits; throws std::runtime_error naming `what`
+/// and the file if it cannot.
 inline std::ofstream open_output(const std::filesystem::path& file, std::string_view what,
-                                 int precision = 12) {
+                                 int precision = 12,
+                                 std::ios::openmode mode = std::ios::out | std::ios::trunc) {
   if (!file.parent_path().empty()) std::filesystem::create_directories(file.parent_path());
-  std::ofstream out(file);
+  std::ofstream out(file, mode);
   if (!out)
     throw std::runtime_error(pebble::detail::concat(what, ": cannot write ", file.string()));
   out.imbue(std::locale::classic());

@@ -45,6 +45,13 @@ class vtk_writer {
   }
 
   std::size_t frames() const noexcept { return frames_.size(); }
+
+  /// Writes or reads the frames written so far (checkpoints: core/archive.hpp): a run resumed
+  /// from a checkpoint numbers its frames on and lists the earlier ones in the collection.
+  template <class Archive>
+  void persist(Archive& a) {
+    a(frames_);
+  }
   std::filesystem::path collection() const { return prefix_.string() + ".pvd"; }
 
  private:
@@ -181,8 +188,13 @@ class vtk_writer {
   }
 
   struct frame {
-    double time;
+    double time = 0;
     std::string particles, walls;  ///< file names; walls empty when there are none
+
+    template <class Archive>
+    void persist(Archive& a) {
+      a(time, particles, walls);
+    }
   };
 
   std::filesystem::path prefix_;

@@ -18,8 +18,8 @@ namespace pebble::neighbor {
 class cell_grid {
  public:
   /// Bins the points into cubic cells with edge at least min_cell_size. The edge grows if the
-  /// box would need more than max(64, 8 n) cells (a particle far from the rest), which keeps
-  /// the memory bounded; the search stays correct, only slower.
+  /// box would need more than max(64, 8 n) cells (a particle far from the rest, even 1e300 m
+  /// away), which keeps the memory bounded; the search stays correct, only slower.
   void build(const std::vector<vec3>& points, double min_cell_size) {
     const std::size_t n = points.size();
     vec3 lo = vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
@@ -35,13 +35,22 @@ class cell_grid {
                      [&](int a, int b) { return hi[a] - lo[a] < hi[b] - lo[b]; });
     cell_ = min_cell_size;
     const double max_cells = std::max<double>(64.0, 8.0 * static_cast<double>(n));
-    for (;;) {
+    for (;;) {  // counted in doubles: a box of 1e7 cells per axis must not overflow an int
+      std::array<double, 3> along;
       double total = 1;
       for (int k = 0; k < 3; ++k) {
-        dims_[k] = static_cast<int>(std::floor((hi[rank_[k]] - lo[rank_[k]]) / cell_)) + 1;
-        total *= dims_[k];
+        along[k] = std::floor((hi[rank_[k]] - lo[rank_[k]]) / cell_) + 1;
+        total *= along[k];
       }
-      if (total <= max_cells) break;
+      if (total <= max_cells) {
+        for (int k = 0; k < 3; ++k) dims_[k] = static_cast<int>(along[k]);
+        break;
+      }
+      if (!std::isfinite(total)) {  // a box whose extent overflows: one cell holds it all
+        dims_ = {1, 1, 1};
+        cell_ = std::numeric_limits<double>::infinity();
+        break;
+      }
       cell_ *= 1.5;
     }
     const std::size_t cells = static_cast<std::size_t>(dims_[0]) * dims_[1] * dims_[2];

@@ -65,6 +65,11 @@ class neighbor_tracker {
     moved_ = report;
     displacement_known_ = true;
   }
+  /// What the last check found of the bodies' motion (the fused body pass's report, or its own
+  /// measurement).
+  const Report& motion() const noexcept { return moved_; }
+  /// The centre of the elements' box at the last build.
+  vec3 box_centre() const noexcept { return 0.5 * (low_ + high_); }
   /// A bound on the distance from `p` of any point that can touch an element before the next
   /// build [m]: to the farthest corner of the elements' box at the last build, grown by the
   /// largest radius and the skin (an element moves less than half the skin between builds).
@@ -156,8 +161,12 @@ class neighbor_tracker {
       report.largest_displacement2 =
           std::max(report.largest_displacement2, (x[e] - reference_[e]).squaredNorm());
     double checksum = 0;
-    for (std::uint32_t b = 0; b < bodies.size(); ++b)
-      checksum += bodies.velocity[b].sum() + bodies.angular_velocity[b].sum();
+    for (std::uint32_t b = 0; b < bodies.size(); ++b) {
+      const vec3 w = bodies.angular_velocity_of(b);
+      report.largest_speed2 = std::max(report.largest_speed2, bodies.velocity[b].squaredNorm());
+      report.largest_spin2 = std::max(report.largest_spin2, w.squaredNorm());
+      checksum += bodies.velocity[b].sum() + w.sum();
+    }
     report.finite = std::isfinite(checksum) && std::isfinite(report.largest_displacement2);
     return report;
   }
