@@ -123,6 +123,15 @@ endfunction()
 pebble_add_fuzzer(fuzz_stl_reader fuzz/stl_reader_fuzz.cpp -O1 50000)
 pebble_add_fuzzer(fuzz_clump_file fuzz/clump_file_fuzz.cpp -O1 50000)
 pebble_add_fuzzer(fuzz_checkpoint fuzz/checkpoint_fuzz.cpp -O0 5000)
+
+# A subset of the suite under AddressSanitizer and UndefinedBehaviorSanitizer: the bad-input
+# battery and the hostile-input defects, which reach the most code per second of run.
+foreach(suite bad_input_battery robustness)
+  pebble_add_test(sanitized_${suite} SOURCES core/${suite}.cpp LABELS sanitize)
+  target_compile_options(sanitized_${suite} PRIVATE -O0 -g -fsanitize=address,undefined
+                                                    -fno-sanitize-recover=all)
+  target_link_options(sanitized_${suite} PRIVATE -fsanitize=address,undefined)
+endforeach()
 pebble_add_test(test_size_distribution SOURCES insert/size_distribution.cpp LABELS insert)
 pebble_add_test(test_fill SOURCES insert/fill.cpp LABELS insert)
 pebble_add_test(test_clump_fill SOURCES insert/clump_fill.cpp LABELS insert)

@@ -218,6 +218,17 @@ class simulation {
   }
   double overlap_limit() const noexcept { return pass_.overlap_limit(); }
 
+  /// The run stops with simulation_error when a body moves (or spins) this many times faster
+  /// than the scene can make it (default 10; simulation/runaway_guard.hpp): its speeds when
+  /// they were set, the release of its contact springs, a fall across the scene and twice its
+  /// walls' fastest surface speed. Infinity turns the guard off.
+  void runaway_factor(double factor) {
+    detail::require_in_range("runaway_factor", factor, 1.0, detail::bound::closed, detail::infinity,
+                             detail::bound::closed);
+    guard_.factor(factor);
+  }
+  double runaway_factor() const noexcept { return guard_.factor(); }
+
   /// Bodies are re-stored in spatial order at the first neighbour-list build and then at the
   /// first build at least `steps` steps after the last sort (default 1000; 0: never, the bodies
   /// stay in the order they were added). The order is that of the cells of the neighbour grid
@@ -745,7 +756,7 @@ class simulation {
     }
     if (pending_.speed_scale) {
       guard_.restart(bodies_);
-      if (!neighbors_.stale()) guard_.bound(bodies_, walls_, neighbors_, gravity_, dt_);
+      if (!neighbors_.stale()) guard_.bound(bodies_, neighbors_, gravity_, dt_);
       pending_.speed_scale = false;
     }
     if (pending_.ledger_restart) {
@@ -765,7 +776,7 @@ class simulation {
     if (neighbors_.rebuild(bodies_, walls_, numbering_, steps_, work_))
       work_.forget_work();  // counted in the old order
     share_work();
-    guard_.bound(bodies_, walls_, neighbors_, gravity_, dt_);
+    guard_.bound(bodies_, neighbors_, gravity_, dt_);
   }
 
   /// Surveys the contacts once per scene change: returns the fastest speed a released spring
@@ -832,6 +843,7 @@ class simulation {
     using verdict = typename neighbor_tracker_type::verdict;
     const verdict v = neighbors_.check(bodies_);
     if (v == verdict::non_finite) detail::report_non_finite(bodies_, numbering_, now());
+    guard_.watch(walls_, neighbors_);
     if (guard_.exceeded(neighbors_.motion())) guard_.report(bodies_, numbering_, now(), dt_);
     if (v == verdict::rebuild) rebuild_lists();
   }

@@ -16,6 +16,7 @@
 
 #include <functional>
 #include <limits>
+#include <sstream>
 #include <string>
 #include <support/bundle.hpp>
 #include <support/errors.hpp>
@@ -192,6 +193,18 @@ std::vector<bad_input> battery() {
       {"overlap limit above 2",
        run_with([](auto& s) { s.overlap_limit(3); }),
        {"overlap_limit", "= 3", "(0, 2]"}},
+      {"runaway factor below 1",
+       run_with([](auto& s) { s.runaway_factor(0.5); }),
+       {"runaway_factor", "= 0.5", "[1, inf]"}},
+      {"runaway factor nan",
+       run_with([](auto& s) { s.runaway_factor(nan); }),
+       {"runaway_factor", "nan", "[1, inf]"}},
+      {"clump file of too many elements",
+       [] {
+         std::istringstream in("0 0 0 1\n1 0 0 1\n2 0 0 1\n");
+         (void)io::parse_clump_elements(in, "clump text", 2);
+       },
+       {"clump text line 3", "more than 2 elements", "[1, 2]"}},
       {"threads zero", run_with([](auto& s) { s.threads(0); }), {"threads", "0", "[1, 256]"}},
       {"threads 257", run_with([](auto& s) { s.threads(257); }), {"threads", "257", "[1, 256]"}},
       {"sort interval negative",
@@ -417,9 +430,11 @@ std::vector<bad_input> battery() {
        [] { (void)gen::cylinder(0.01, 0); },
        {"aspect", "= 0", "(0, inf)"}},
       {"spheroid axis zero", [] { (void)gen::spheroid(0, 1); }, {"a", "= 0", "(0, inf)"}},
-      {"inscribe with an empty profile",
-       [] { (void)gen::inscribe("x", gen::profile{}, 3); },
-       {"profile", "0 points", "[3, inf)"}},
+      {"inscribe with a profile of two points",
+       [] {
+         (void)gen::inscribe("x", gen::profile{{{0, 0}, {0.01, 0}}}, 3);
+       },
+       {"profile", "2 points", "[3, inf)"}},
       {"inscribe with no spheres",
        [] { (void)gen::inscribe("x", gen::cylinder(0.01, 2), 0); },
        {"n", "0", "[1,"}},

@@ -129,14 +129,17 @@ TEST_CASE("deep compression of a bed between walls, until the library stops it")
   CHECK(load > 100 * weight);
   CHECK(-sim.wall_force(floor).z() == doctest::Approx(load + weight).epsilon(0.01));
 
-  // Further down, the overlaps grow until one passes overlap_limit (0.5 R): the run stops
-  // with an error naming the step and the particles, never with garbage.
+  // Further down, the overlaps grow, and with them the Hertz stiffness, until the step is
+  // past the contacts' stability limit and the energy grows (a body spins ten times faster
+  // than the scene can make it) or an overlap passes overlap_limit (0.5 R): the run stops with
+  // an error naming the step and the particles, never with garbage.
   sim.set_wall_velocity(ceiling, {0, 0, -0.2});
   const std::string message = test::message_of<simulation_error>([&] {
     while (sim.wall(ceiling).point.z() > 0) sim.step();
   });
   MESSAGE(message);
-  CHECK(test::contains(message, "runaway overlap at step "));
+  CHECK((test::contains(message, "runaway overlap at step ") ||
+         test::contains(message, "runaway speed at step ")));
   CHECK(test::contains(message, "particle #"));
 }
 

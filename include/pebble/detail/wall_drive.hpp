@@ -48,6 +48,11 @@ class wall_drive {
   bool moving() const noexcept {
     return servo_ || motion_.shift || motion_.angle || constant_ != vec3::Zero();
   }
+  /// The fastest the wall translates now: a servo's largest speed (it may reach it any step),
+  /// else the speed of the motion at the current time [m/s].
+  double fastest_translation() const noexcept {
+    return servo_ ? servo_->max_speed : velocity_.linear.norm();
+  }
   /// The velocity field of the motion at the current time (zero when not moving).
   const wall::rigid_velocity& velocity() const noexcept { return velocity_; }
 
