@@ -71,8 +71,8 @@ class contact_pass {
     std::uint64_t candidates = 0, touching = 0;
     if (rows.first < rows.last)
       candidates += pair_list.row_begin(rows.last) - pair_list.row_begin(rows.first);
-    evaluate_pairs<Commit>(rows, out, share.pair_violation, lane, step, bodies, pair_list, pairs,
-                           ledger, touching);
+    touching += evaluate_pairs<Commit>(rows, out, share.pair_violation, lane, step, bodies,
+                                       pair_list, pairs, ledger);
     walls.for_each_set([&](auto& set) {
       candidates += evaluate_walls<Commit>(set, share.elements, out, share.wall_violation, lane,
                                            step, bodies, pairs, ledger, touching);
@@ -373,11 +373,12 @@ class contact_pass {
   }
 
   template <bool Commit, class Bodies, class PairList, class Ledger>
-  PEBBLE_HOT void evaluate_pairs(index_range rows, load_target out, overlap_violation& violation,
-                                 [[maybe_unused]] unsigned lane, load_step step,
-                                 const Bodies& bodies, PairList& pair_list,
-                                 const pair_table_type& pairs, Ledger& ledger,
-                                 std::uint64_t& touching) const {
+  PEBBLE_HOT std::uint64_t evaluate_pairs(index_range rows, load_target out,
+                                          overlap_violation& violation,
+                                          [[maybe_unused]] unsigned lane, load_step step,
+                                          const Bodies& bodies, PairList& pair_list,
+                                          const pair_table_type& pairs, Ledger& ledger) const {
+    std::uint64_t touching = 0;  // a local: kept in a register through the loop
     walk_pairs(
         bodies, pair_list, pairs, rows, &violation,
         [&](std::uint32_t slot) {
@@ -405,6 +406,7 @@ class contact_pass {
           out.force[bi] += force_i;
           out.torque[bi] += torque_i;
         });
+    return touching;
   }
 
   /// Returns the number of candidates visited.

@@ -425,9 +425,10 @@ struct clump_bodies {
       place_elements(b, x, frame, [&](std::uint32_t e, const vec3& placed) {
         largest = std::max(largest, (placed - reference[e]).squaredNorm());
       });
-      speed2 = std::max(speed2, v.squaredNorm());
-      spin2 = std::max(spin2, angular_velocity[b].squaredNorm());
-      checksum += v.sum() + l.sum();
+      const double v2 = v.squaredNorm(), w2 = angular_velocity[b].squaredNorm();
+      speed2 = std::max(speed2, v2);  // the squares: as for spheres
+      spin2 = std::max(spin2, w2);
+      checksum += v2 + w2 + l.sum();
     }
     return {largest, speed2, spin2, std::isfinite(checksum) && std::isfinite(largest)};
   }

@@ -248,9 +248,12 @@ struct sphere_bodies {
         angular_velocity[i] += spin_time * inverse_inertia[i] * torque[i];
       }
       largest = std::max(largest, (position[i] - reference[i]).squaredNorm());
-      speed2 = std::max(speed2, velocity[i].squaredNorm());
-      spin2 = std::max(spin2, angular_velocity[i].squaredNorm());
-      checksum += velocity[i].sum() + angular_velocity[i].sum();
+      // The squares serve the runaway guard and, summed, the finiteness test (a square that
+      // overflows is named by report_non_finite as the fastest body).
+      const double v2 = velocity[i].squaredNorm(), w2 = angular_velocity[i].squaredNorm();
+      speed2 = std::max(speed2, v2);
+      spin2 = std::max(spin2, w2);
+      checksum += v2 + w2;
     }
     return {largest, speed2, spin2, std::isfinite(checksum) && std::isfinite(largest)};
   }
