@@ -18,6 +18,7 @@
 #include <fuzz/mutate.hpp>
 #include <iterator>
 #include <random>
+#include <stdexcept>
 #include <string>
 
 namespace {
@@ -80,28 +81,22 @@ int main(int argc, char** argv) {
     std::ifstream in(file, std::ios::binary);
     valid.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
   }
-  auto target = scene();
-  const std::uint64_t steps = target.steps();
-  long loaded = 0, refused = 0;
-  for (long i = 0; i < inputs; ++i) {
-    std::string input = fuzz::mutate(valid, rng, no_edit);
-    if (i % 2) fix_checksum(input);
-    auto sim = target;
-    try {
-      io::load_checkpoint_bytes(sim, input, "fuzz input");
-      ++loaded;
-    } catch (const invalid_parameter&) {
-      ++refused;
-      if (sim.steps() != steps || sim.time() != 0) {
-        std::fprintf(stderr, "input %ld: a refused checkpoint changed the simulation\n", i);
-        return 1;
-      }
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "input %ld: unexpected %s\n", i, e.what());
-      return 1;
-    }
-  }
-  std::printf("fuzz_checkpoint: %ld inputs, %ld loaded, %ld refused, no other outcome\n", inputs,
-              loaded, refused);
-  return loaded + refused == inputs ? 0 : 1;
+  const auto target = scene();
+  return fuzz::drive(
+      "fuzz_checkpoint", inputs,
+      [&](long i) {
+        std::string input = fuzz::mutate(valid, rng, no_edit);
+        if (i % 2) fix_checksum(input);
+        return input;
+      },
+      [&](const std::string& input) {
+        auto sim = target;
+        try {
+          io::load_checkpoint_bytes(sim, input, "fuzz input");
+        } catch (const invalid_parameter&) {
+          if (sim.steps() != target.steps() || sim.time() != target.time())
+            throw std::logic_error("a refused checkpoint changed the simulation");
+          throw;
+        }
+      });
 }

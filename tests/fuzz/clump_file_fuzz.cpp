@@ -13,6 +13,7 @@
 #include <fuzz/mutate.hpp>
 #include <random>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 namespace {
@@ -38,26 +39,12 @@ void clump_edit(std::string& s, std::mt19937_64& rng) {
 int main(int argc, char** argv) {
   const long inputs = argc > 1 ? std::atol(argv[1]) : 20000;
   std::mt19937_64 rng(argc > 2 ? std::strtoull(argv[2], nullptr, 10) : 1);
-  long clumps = 0, refused = 0;
-  for (long i = 0; i < inputs; ++i) {
-    const std::string input = pebble::fuzz::mutate(valid, rng, clump_edit);
-    try {
-      std::istringstream in(input);
-      auto elements = pebble::io::parse_clump_elements(in, "fuzz input", 64);
-      const pebble::shape::clump c("fuzz", std::move(elements), 0.05);
-      if (!(c.volume() > 0)) {
-        std::fprintf(stderr, "input %ld: a clump of volume %g\n", i, c.volume());
-        return 1;
-      }
-      ++clumps;
-    } catch (const pebble::invalid_parameter&) {
-      ++refused;
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "input %ld: unexpected %s\n", i, e.what());
-      return 1;
-    }
-  }
-  std::printf("fuzz_clump_file: %ld inputs, %ld clumps, %ld refused, no other outcome\n", inputs,
-              clumps, refused);
-  return clumps + refused == inputs ? 0 : 1;
+  return pebble::fuzz::drive(
+      "fuzz_clump_file", inputs, [&](long) { return pebble::fuzz::mutate(valid, rng, clump_edit); },
+      [](const std::string& input) {
+        std::istringstream in(input);
+        auto elements = pebble::io::parse_clump_elements(in, "fuzz input", 64);
+        const pebble::shape::clump c("fuzz", std::move(elements), 0.05);
+        if (!(c.volume() > 0)) throw std::logic_error("a clump without volume was built");
+      });
 }

@@ -3,8 +3,12 @@
 // a bit flipped, a byte inserted, bytes deleted, the input cut short, a prefix repeated, or a
 // format-specific edit of `special`). Each fuzzer checks that every mutant is either read or
 // refused with invalid_parameter, under AddressSanitizer and UndefinedBehaviorSanitizer.
+#include <pebble/core/error.hpp>
+
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
+#include <exception>
 #include <random>
 #include <string>
 
@@ -45,6 +49,29 @@ std::string mutate(std::string s, std::mt19937_64& rng, Special&& special) {
     }
   }
   return s;
+}
+
+/// Feeds `inputs` inputs, next_input(i) each, to read(input): each must be read (return) or
+/// refused with invalid_parameter; anything else is reported and makes the result 1 (the
+/// program's exit code).
+template <class NextInput, class Read>
+int drive(const char* name, long inputs, NextInput&& next_input, Read&& read) {
+  long accepted = 0, refused = 0;
+  for (long i = 0; i < inputs; ++i) {
+    const std::string input = next_input(i);
+    try {
+      read(input);
+      ++accepted;
+    } catch (const invalid_parameter&) {
+      ++refused;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "%s: input %ld: unexpected %s\n", name, i, e.what());
+      return 1;
+    }
+  }
+  std::printf("%s: %ld inputs, %ld read, %ld refused, no other outcome\n", name, inputs, accepted,
+              refused);
+  return 0;
 }
 
 }  // namespace pebble::fuzz

@@ -59,21 +59,11 @@ int main(int argc, char** argv) {
   const long inputs = argc > 1 ? std::atol(argv[1]) : 20000;
   std::mt19937_64 rng(argc > 2 ? std::strtoull(argv[2], nullptr, 10) : 1);
   const std::vector<std::string> seeds{ascii_file(), binary_file()};
-  long parsed = 0, refused = 0;
-  for (long i = 0; i < inputs; ++i) {
-    const std::string input = pebble::fuzz::mutate(seeds[i % 2], rng, stl_edit);
-    try {
-      const pebble::io::stl_triangles t = pebble::io::parse_stl(input, "fuzz input");
-      if (!t.triangles.empty()) pebble::wall::mesh(t.vertices, t.triangles, "fuzz input");
-      ++parsed;
-    } catch (const pebble::invalid_parameter&) {
-      ++refused;
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "input %ld: unexpected %s\n", i, e.what());
-      return 1;
-    }
-  }
-  std::printf("fuzz_stl_reader: %ld inputs, %ld parsed, %ld refused, no other outcome\n", inputs,
-              parsed, refused);
-  return parsed + refused == inputs ? 0 : 1;
+  return pebble::fuzz::drive(
+      "fuzz_stl_reader", inputs,
+      [&](long i) { return pebble::fuzz::mutate(seeds[i % 2], rng, stl_edit); },
+      [](const std::string& input) {
+        const pebble::io::stl_triangles t = pebble::io::parse_stl(input, "fuzz input");
+        if (!t.triangles.empty()) pebble::wall::mesh(t.vertices, t.triangles, "fuzz input");
+      });
 }
