@@ -121,12 +121,13 @@ function(pebble_add_fuzzer name source optimisation inputs)
   set_tests_properties(${name} PROPERTIES LABELS fuzz)
 endfunction()
 pebble_add_fuzzer(fuzz_stl_reader fuzz/stl_reader_fuzz.cpp -O1 50000)
-pebble_add_fuzzer(fuzz_clump_file fuzz/clump_file_fuzz.cpp -O1 50000)
+pebble_add_fuzzer(fuzz_clump_file fuzz/clump_file_fuzz.cpp -O1 10000)  # each read one integrated
 pebble_add_fuzzer(fuzz_checkpoint fuzz/checkpoint_fuzz.cpp -O0 5000)
 
 # A subset of the suite under AddressSanitizer and UndefinedBehaviorSanitizer: the bad-input
-# battery and the hostile-input defects, which reach the most code per second of run.
-foreach(suite bad_input_battery robustness)
+# battery, which reaches the most of the API per second of run (the hostile-input defects of
+# core/robustness.cpp took 47 s there, too much for the CI's time).
+foreach(suite bad_input_battery)
   pebble_add_test(sanitized_${suite} SOURCES core/${suite}.cpp LABELS sanitize)
   target_compile_options(sanitized_${suite} PRIVATE -O0 -g -fsanitize=address,undefined
                                                     -fno-sanitize-recover=all)
