@@ -1,10 +1,12 @@
 // Threads: a simulation on 2 or 3 threads takes the steps one thread takes, up to the order of
 // floating-point additions, for every shape, both integrators, a rolling model and walls; the
 // energy ledger still balances; a runaway overlap names the same contact; bad thread counts are
-// refused; the team runs every member once per task and hands a member's exception on.
+// refused; the team runs every member once per task and hands a member's exception on, and
+// its pacing leaves the team only for a faster caller alone.
 #include <doctest/doctest.h>
 
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <stdexcept>
 #include <support/digest.hpp>
@@ -154,4 +156,48 @@ TEST_CASE("a team runs every lane once per task and passes on a lane's exception
   team.run(lanes, count);  // the team still works afterwards
   CHECK(calls[2].load() == 1001);
   CHECK(calls[5].load() == 1001);
+}
+
+TEST_CASE("the team's pacing probes only when tasks stall, and keeps the faster way") {
+  using pacing = detail::team_pacing;
+  using us = std::chrono::microseconds;
+  const auto run = [](pacing& p, unsigned tasks, us together, us alone, bool stalled) {
+    for (unsigned k = 0; k < tasks; ++k)
+      p.record(p.alone() ? alone : together, !p.alone() && stalled);
+  };
+  SUBCASE("a quiet machine: never alone, not even for a probe") {
+    pacing p;
+    for (unsigned k = 0; k < 100 * pacing::shortest_window; ++k) {
+      p.record(us(10), false);
+      REQUIRE_FALSE(p.alone());
+    }
+  }
+  SUBCASE("stalls on a busy machine: alone once its probe is faster, the team back once not") {
+    pacing p;
+    run(p, pacing::shortest_window, us(50), us(20), true);
+    CHECK(p.alone());  // the probe of the caller alone
+    run(p, pacing::probe, us(50), us(20), true);
+    CHECK(p.alone());  // it won
+    run(p, pacing::shortest_window, us(50), us(20), true);
+    CHECK_FALSE(p.alone());  // a probe of the team, which loses
+    run(p, pacing::probe, us(50), us(20), true);
+    CHECK(p.alone());
+    // The competitor has gone: the team's next probe wins and stays.
+    run(p, 2 * pacing::shortest_window, us(10), us(20), false);
+    CHECK_FALSE(p.alone());
+    run(p, pacing::probe + 10 * pacing::shortest_window, us(10), us(20), false);
+    CHECK_FALSE(p.alone());
+  }
+  SUBCASE("stalls that still beat the caller alone keep the team") {
+    pacing p;
+    run(p, pacing::shortest_window + pacing::probe, us(15), us(20), true);
+    CHECK_FALSE(p.alone());
+  }
+  SUBCASE("a stall in fewer than one task in stall_share is no reason to probe") {
+    pacing p;
+    for (unsigned k = 0; k < 10 * pacing::shortest_window; ++k) {
+      p.record(us(10), k % (2 * pacing::stall_share) == 0);
+      REQUIRE_FALSE(p.alone());
+    }
+  }
 }

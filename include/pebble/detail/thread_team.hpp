@@ -23,40 +23,57 @@ namespace pebble::detail {
 
 /// Whether a team's tasks run on all its members or on the caller alone, chosen from their
 /// measured times. On a machine where another process holds a core, a member is descheduled
-/// for whole time slices and a task waits on the lane it holds; the caller alone is then
-/// faster. So the team runs a window of tasks one way, probes the other way for a short
-/// window, and keeps whichever had the shorter mean task. A probe that loses doubles the next
-/// window (up to longest_window), so that on a steady machine the probes cost less than
+/// for whole time slices: a task waits on the lane it holds, or the caller runs the lanes of a
+/// member that never woke; the caller alone is then faster. Running together, the team watches
+/// for those stalls (a task whose caller took another member's lane, or waited on the others
+/// longer than it worked) and, when more than one task in stall_share of a window stalled,
+/// probes the other way for a short window and keeps whichever had the shorter mean task (the
+/// team only when it is faster by team_margin). On a quiet machine nothing stalls and nothing
+/// is probed, so the team pays no probe at all. Running alone, it probes the team after every window; a probe that loses doubles the next
+/// window (up to longest_window), so that a lasting competitor costs the probes less than
 /// probe / longest_window of the run; one that wins resets it. Who runs a lane never changes
 /// what it computes, so the choice changes no result.
 class team_pacing {
  public:
   using duration = std::chrono::steady_clock::duration;
-  static constexpr unsigned shortest_window = 4096, longest_window = 65536, probe = 512;
+  static constexpr unsigned shortest_window = 1024, longest_window = 65536, probe = 512,
+                            stall_share = 8;
+  static constexpr double team_margin = 0.1;
 
   bool alone() const noexcept { return alone_; }
 
-  void record(duration task) noexcept {
-    total_ += task;
+  /// Counts a task of `time`; `stalled`: run together, it waited on a stalled member.
+  void record(duration time, bool stalled) noexcept {
+    total_ += time;
+    stalls_ += stalled;
     if (++count_ < (probing_ ? probe : window_)) return;
-    mean_[alone_] = total_ / count_;
+    const duration mean = total_ / count_;
+    const bool stalling = stalls_ * stall_share > count_;
     total_ = duration::zero();
-    count_ = 0;
+    count_ = stalls_ = 0;
     if (probing_) {  // the probed way becomes the chosen one if it was faster
-      const bool won = mean_[alone_] < mean_[!alone_];
-      if (!won) alone_ = !alone_;
-      window_ = won ? shortest_window : std::min(2 * window_, longest_window);
       probing_ = false;
-    } else {  // a window is always followed by a probe of the other way
+      // The team must be faster by a tenth: alone the caller never waits on a descheduled
+      // member, so when the two are close alone is the safer choice.
+      const bool won =
+          alone_ ? mean < mean_[0] * (1 + team_margin) : mean * (1 + team_margin) < mean_[1];
+      if (won) {
+        window_ = shortest_window;
+      } else {
+        alone_ = !alone_;
+        window_ = std::min(2 * window_, longest_window);
+      }
+    } else if (alone_ || stalling) {  // probe the other way
+      mean_[alone_] = mean;
       alone_ = !alone_;
       probing_ = true;
     }
   }
 
  private:
-  duration mean_[2] = {};  // the last mean task: [0] together, [1] alone
+  duration mean_[2] = {};  // the chosen way's last mean task: [0] together, [1] alone
   duration total_ = duration::zero();
-  unsigned count_ = 0, window_ = shortest_window;
+  unsigned count_ = 0, stalls_ = 0, window_ = shortest_window;
   bool alone_ = false, probing_ = false;
 };
 
@@ -91,11 +108,9 @@ class thread_team {
   template <class Task>
   void run(unsigned lanes, Task& task) {
     const clock::time_point start = clock::now();
-    if (pacing_.alone())
-      run_alone(lanes, task);
-    else
-      run_together(lanes, task);
-    pacing_.record(clock::now() - start);
+    const bool stalled =
+        pacing_.alone() ? (run_alone(lanes, task), false) : run_together(lanes, task, start);
+    pacing_.record(clock::now() - start, stalled);
     std::exception_ptr first;
     for (unsigned lane = 0; lane < lanes; ++lane)
       if (errors_[lane] && !first)
@@ -122,14 +137,19 @@ class thread_team {
     }
   }
 
+  /// Runs the task on the team; returns whether it stalled: the caller ran lanes of another
+  /// member (who had not woken), or waited on the others longer than it worked itself.
   template <class Task>
-  void run_together(unsigned lanes, Task& task) {
+  bool run_together(unsigned lanes, Task& task, clock::time_point start) {
     task_.store(&task);
     call_.store([](void* t, unsigned lane) { (*static_cast<Task*>(t))(lane); });
     done_.store(0);
     publish(lanes);
-    work(0, generation_.load());
+    const unsigned ran = work(0, generation_.load());
+    if (done_.load() == lanes) return ran > (lanes + size_ - 1) / size_;
+    const clock::time_point worked = clock::now();
     for (unsigned done; (done = done_.load()) != lanes;) await_change(done_, done, caller_asleep_);
+    return clock::now() - worked > worked - start;
   }
 
   static void relax() noexcept {
@@ -171,26 +191,30 @@ class thread_team {
   /// Runs lane `lane` of the task of `generation` if no member has claimed it. A claim moves
   /// the lane's mark from generation - 1 to generation: a member still holding an older
   /// generation finds another mark and cannot claim, so it never calls a task that has ended.
-  void attempt(unsigned lane, std::uint32_t generation) noexcept {
+  /// Returns whether it ran the lane.
+  bool attempt(unsigned lane, std::uint32_t generation) noexcept {
     std::uint32_t unclaimed = generation - 1;
     if (claimed_[lane].load() != unclaimed ||
         !claimed_[lane].compare_exchange_strong(unclaimed, generation))
-      return;
+      return false;
     try {
       call_.load()(task_.load(), lane);
     } catch (...) {
       errors_[lane] = std::current_exception();
     }
     if (done_.fetch_add(1) + 1 == lanes_.load()) wake(done_, caller_asleep_);
+    return true;
   }
 
   /// Member `member`'s part of the task of `generation`: its own lanes, then, from the last,
-  /// those the others have not claimed.
-  void work(unsigned member, std::uint32_t generation) noexcept {
+  /// those the others have not claimed. Returns how many lanes it ran.
+  unsigned work(unsigned member, std::uint32_t generation) noexcept {
     const unsigned lanes = std::min(lanes_.load(), max_lanes);
-    for (unsigned lane = member; lane < lanes; lane += size_) attempt(lane, generation);
+    unsigned ran = 0;
+    for (unsigned lane = member; lane < lanes; lane += size_) ran += attempt(lane, generation);
     for (unsigned lane = lanes; lane-- > 0;)
-      if (lane % size_ != member) attempt(lane, generation);
+      if (lane % size_ != member) ran += attempt(lane, generation);
+    return ran;
   }
 
   void serve(unsigned member) {
