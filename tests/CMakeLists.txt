@@ -53,6 +53,7 @@ foreach(source IN LISTS fail_sources)
 endforeach()
 pebble_add_test(test_output SOURCES io/output.cpp LABELS io)
 pebble_add_test(test_checkpoint SOURCES io/checkpoint.cpp LABELS io)
+pebble_add_test(test_observer_resume SOURCES io/observer_resume.cpp LABELS io)
 pebble_add_test(test_bad_input SOURCES core/bad_input_battery.cpp LABELS core)
 
 # Host projects consuming pebble: installed package, add_subdirectory, FetchContent.

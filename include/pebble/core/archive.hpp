@@ -11,6 +11,7 @@
 
 #include <cstdint>
 #include <cstring>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -179,5 +180,20 @@ class archive_reader {
   std::string_view rest_;
   std::string source_;
 };
+
+/// Writes or reads the object that `shared` holds with the copies made of its owner (an
+/// observer's files and accumulators, shared so that the observer stays copyable). Reading
+/// fills a new object and then points `shared` at it: reading into a copy of the owner (the
+/// trial of io/checkpoint.hpp) never changes what the original holds.
+template <class Archive, class T>
+void persist_shared(Archive& a, std::shared_ptr<T>& shared) {
+  if constexpr (Archive::loading) {
+    auto fresh = std::make_shared<T>(*shared);
+    a(*fresh);
+    shared = std::move(fresh);
+  } else {
+    a(*shared);
+  }
+}
 
 }  // namespace pebble::detail

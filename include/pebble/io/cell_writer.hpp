@@ -4,6 +4,7 @@
 // particle count, mean and spread of the velocity components, solid fraction, coordination and
 // the histogram's fractions); cell_writer is an observer that samples at every call and, at
 // the end of each window of `window` seconds, writes <prefix>_NNNNNN.csv and starts the next.
+#include <pebble/core/archive.hpp>
 #include <pebble/core/error.hpp>
 #include <pebble/io/numbered_files.hpp>
 #include <pebble/observe/sampling_grid.hpp>
@@ -66,6 +67,15 @@ class cell_writer {
 
   std::size_t files() const noexcept { return files_->count(); }
   const sampling_grid<Layout>& grid() const noexcept { return *grid_; }
+
+  /// Writes or reads the files written, the window's sums and its end (checkpoints:
+  /// core/archive.hpp).
+  template <class Archive>
+  void persist(Archive& a) {
+    pebble::detail::persist_shared(a, files_);
+    pebble::detail::persist_shared(a, grid_);
+    a(end_, started_);
+  }
 
  private:
   std::shared_ptr<numbered_files> files_;

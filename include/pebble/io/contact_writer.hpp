@@ -4,6 +4,7 @@
 // (from j, or the wall, towards i), the overlap, the normal force (its magnitude along the
 // normal, positive in compression; a cohesionless law's damping can make it briefly negative)
 // and the tangential force vector on i (simulation::for_each_contact).
+#include <pebble/core/archive.hpp>
 #include <pebble/io/numbered_files.hpp>
 
 #include <filesystem>
@@ -35,6 +36,12 @@ class contact_writer {
   }
 
   std::size_t files() const noexcept { return files_->count(); }
+
+  /// Writes or reads how many files were written (checkpoints: core/archive.hpp).
+  template <class Archive>
+  void persist(Archive& a) {
+    pebble::detail::persist_shared(a, files_);
+  }
 
  private:
   std::shared_ptr<numbered_files> files_;  // shared so that the writer stays copyable

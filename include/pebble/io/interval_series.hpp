@@ -1,15 +1,12 @@
 #pragma once
-// The shared part of the CSV series observers (io/wall_load_writer.hpp,
-// io/triangle_load_writer.hpp): the file, opened with its header at the first call, and the
-// clock that says when an interval has ended (interval 0: at every call).
+// The shared part of the CSV series observers that average over intervals
+// (io/wall_load_writer.hpp, io/triangle_load_writer.hpp): the file (io/csv_output.hpp), opened
+// with its header at the first call, and the clock that says when an interval has ended
+// (interval 0: at every call).
 #include <pebble/core/error.hpp>
-#include <pebble/io/text_io.hpp>
+#include <pebble/io/csv_output.hpp>
 
 #include <filesystem>
-#include <fstream>
-#include <memory>
-#include <stdexcept>
-#include <string>
 #include <string_view>
 
 namespace pebble::io {
@@ -18,15 +15,15 @@ class interval_series {
  public:
   /// `what` names the observer in errors; interval [s] >= 0.
   interval_series(std::filesystem::path file, double interval, std::string_view what)
-      : file_(std::move(file)), interval_(interval), what_(what) {
-    pebble::detail::require_non_negative(pebble::detail::concat(what_, ": interval"), interval);
+      : file_(std::move(file), what), interval_(interval) {
+    pebble::detail::require_non_negative(pebble::detail::concat(what, ": interval"), interval);
   }
 
-  bool started() const noexcept { return out_ != nullptr; }
+  bool started() const noexcept { return started_; }
   /// Opens the file with its header line; the first interval starts at `now`.
   void start(double now, std::string_view header) {
-    out_ = std::make_shared<std::ofstream>(open_output(file_, what_));
-    *out_ << header << '\n';
+    file_.out(header);
+    started_ = true;
     next_ = now + interval_;
   }
   /// Whether the interval has ended at `now` (a part in 1e6 of a step of slack: steps rarely
@@ -38,16 +35,22 @@ class interval_series {
       while (next_ <= now + slack) next_ += interval_;
     return true;
   }
-  std::ostream& out() noexcept { return *out_; }
-  /// A row is complete: flushed, and a failed write reported naming the file.
-  void written() { check_written(*out_, file_, what_); }
+  /// The stream for the rows of an ended interval (once started).
+  std::ostream& out() { return file_.out({}); }
+  /// The rows are complete: flushed, and a failed write reported naming the file.
+  void written() { file_.row_written(); }
+
+  /// Writes or reads the file's progress and the clock (checkpoints: core/archive.hpp).
+  template <class Archive>
+  void persist(Archive& a) {
+    a(file_, next_, started_);
+  }
 
  private:
-  std::filesystem::path file_;
+  csv_output file_;
   double interval_;
-  std::string what_;
   double next_ = 0;
-  std::shared_ptr<std::ofstream> out_;  // shared so that the observer stays copyable
+  bool started_ = false;
 };
 
 }  // namespace pebble::io

@@ -46,6 +46,13 @@ class numbered_files {
   std::size_t count() const noexcept { return count_; }
   const std::filesystem::path& prefix() const noexcept { return prefix_; }
 
+  /// Writes or reads how many files were opened (checkpoints: core/archive.hpp): a resumed
+  /// run numbers its files on.
+  template <class Archive>
+  void persist(Archive& a) {
+    a(count_);
+  }
+
  private:
   std::filesystem::path prefix_, last_;
   std::string what_;

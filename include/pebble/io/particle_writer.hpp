@@ -4,6 +4,7 @@
 // the radius of a sphere; the clump type's index, name and orientation of a clump (the axis of
 // an axisymmetric one, the quaternion w, x, y, z of a general one). Columns are named in the
 // first line; time and step are in every row so that the files concatenate into one table.
+#include <pebble/core/archive.hpp>
 #include <pebble/core/particle_id.hpp>
 #include <pebble/core/vec3.hpp>
 #include <pebble/io/numbered_files.hpp>
@@ -52,6 +53,12 @@ class particle_writer {
   }
 
   std::size_t files() const noexcept { return files_->count(); }
+
+  /// Writes or reads how many files were written (checkpoints: core/archive.hpp).
+  template <class Archive>
+  void persist(Archive& a) {
+    pebble::detail::persist_shared(a, files_);
+  }
 
  private:
   std::shared_ptr<numbered_files> files_;  // shared so that the writer stays copyable

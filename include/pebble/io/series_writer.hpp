@@ -2,15 +2,13 @@
 // A CSV time series of any measurements: named columns, each a function of the simulation,
 // written one row per call after the time (wrap in every() for a sampling interval). For the
 // quantities that are one number per state: a packing fraction, a void ratio, a heap's angle,
-// a wall's load, the particles removed so far.
+// a wall's load, the particles removed so far. Continued by a run resumed from a checkpoint
+// (io/csv_output.hpp).
 #include <pebble/core/error.hpp>
-#include <pebble/io/text_io.hpp>
+#include <pebble/io/csv_output.hpp>
 
 #include <filesystem>
-#include <fstream>
 #include <functional>
-#include <memory>
-#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -26,35 +24,34 @@ class series_writer {
   };
 
   series_writer(std::filesystem::path file, std::vector<column> columns)
-      : file_(std::move(file)), columns_(std::move(columns)) {
+      : file_(std::move(file), "series_writer"), columns_(std::move(columns)) {
     if (columns_.empty())
       throw invalid_parameter("series_writer: no columns; allowed range [1, inf)");
     for (std::size_t k = 0; k < columns_.size(); ++k)
       if (columns_[k].name.empty() || !columns_[k].value)
         throw invalid_parameter(pebble::detail::concat(
             "series_writer: column #", k, " has no name or no function; both are needed"));
+    for (const column& c : columns_) header_ += "," + c.name;
   }
 
   void operator()(const Simulation& sim) {
-    if (!out_) open();
-    std::ostream& out = *out_;
+    std::ostream& out = file_.out(header_);
     out << sim.time();
     for (const column& c : columns_) out << ',' << c.value(sim);
     out << '\n';
-    check_written(out, file_, "series_writer");
+    file_.row_written();
+  }
+
+  /// Writes or reads how much of the file was written (checkpoints: core/archive.hpp).
+  template <class Archive>
+  void persist(Archive& a) {
+    a(file_);
   }
 
  private:
-  void open() {
-    out_ = std::make_shared<std::ofstream>(open_output(file_, "series_writer"));
-    *out_ << "time";
-    for (const column& c : columns_) *out_ << ',' << c.name;
-    *out_ << '\n';
-  }
-
-  std::filesystem::path file_;
+  csv_output file_;
   std::vector<column> columns_;
-  std::shared_ptr<std::ofstream> out_;  // shared so that the writer stays copyable
+  std::string header_ = "time";
 };
 
 }  // namespace pebble::io

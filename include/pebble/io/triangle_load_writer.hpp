@@ -52,6 +52,13 @@ class triangle_load_writer {
     samples_ = 0;
   }
 
+  /// Writes or reads the file's progress and the interval's sums (checkpoints:
+  /// core/archive.hpp).
+  template <class Archive>
+  void persist(Archive& a) {
+    a(series_, sum_, samples_);
+  }
+
  private:
   interval_series series_;
   wall_id<wall::mesh> wall_;

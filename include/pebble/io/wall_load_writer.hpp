@@ -40,6 +40,13 @@ class wall_load_writer {
     series_.written();
   }
 
+  /// Writes or reads the file's progress and the interval's sums (checkpoints:
+  /// core/archive.hpp).
+  template <class Archive>
+  void persist(Archive& a) {
+    a(series_, average_);
+  }
+
  private:
   interval_series series_;
   wall_load_average<Kind> average_;

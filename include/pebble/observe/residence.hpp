@@ -54,6 +54,16 @@ class residence_time {
   std::uint32_t visits(particle_id p) const noexcept {
     return p.index < visits_.size() ? visits_[p.index] : 0u;
   }
+  /// Writes or reads every particle's time and visits so far (checkpoints: core/archive.hpp).
+  template <class Archive>
+  void persist(Archive& a) {
+    a(time_, visits_, inside_, present_, last_, started_);
+    a.require(visits_.size() == time_.size() && inside_.size() == time_.size(),
+              "a residence time's records differ in length");
+    for (const std::uint32_t p : present_)
+      a.require(p < time_.size(), "a residence time names a particle it has no record of");
+  }
+
   /// Mean and spread over the particles present at the last call.
   residence_summary summary() const noexcept {
     residence_summary s;

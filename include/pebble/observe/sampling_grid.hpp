@@ -238,6 +238,17 @@ class sampling_grid {
   std::size_t samples() const noexcept { return samples_; }
   const std::optional<component_histogram>& histogram() const noexcept { return histogram_; }
 
+  /// Writes or reads the window's sums (checkpoints: core/archive.hpp); the layout and the
+  /// histogram's bins are the program's, and must match.
+  template <class Archive>
+  void persist(Archive& a) {
+    a(count_, sum_, squares_, solid_, contacts_, bins_, samples_);
+    const std::size_t n = layout_.size(), bins = histogram_ ? n * histogram_->bins : 0;
+    a.require(count_.size() == n && sum_.size() == n && squares_.size() == n &&
+                  solid_.size() == n && contacts_.size() == n && bins_.size() == bins,
+              "a sampling grid's sums do not match its cells and bins");
+  }
+
   cell_statistics statistics(std::size_t cell) const {
     if (cell >= cells())
       throw invalid_parameter(detail::concat("sampling_grid: cell ", cell,

@@ -45,6 +45,12 @@ class wall_load_average {
   wall_id<Kind> wall() const noexcept { return wall_; }
   const vec3& about() const noexcept { return about_; }
 
+  /// Writes or reads the sums since the last take (checkpoints: core/archive.hpp).
+  template <class Archive>
+  void persist(Archive& a) {
+    a(force_, torque_, samples_);
+  }
+
  private:
   wall_id<Kind> wall_;
   vec3 about_;
