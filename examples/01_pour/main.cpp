@@ -70,7 +70,7 @@ int main(int argc, char** argv) {
   const auto start = std::chrono::steady_clock::now();
   auto frames = pebble::every(0.05, pebble::io::vtk_writer{opt.out / "pour"});
   auto series = pebble::every(0.01, pebble::io::csv_writer{opt.out / "observables.csv"});
-  examples::run_checkpointed(sim, opt, frames, series);
+  examples::run_checkpointed(sim, opt.checkpoints(), opt.time, frames, series);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 

@@ -6,14 +6,18 @@
 //   cylinder  200 cylinders of aspect ratio 3 made of 20 inscribed elements (d = 6 mm)
 //   taper     100 tapered particles (20 mm long, radius 5 to 2.5 mm) made of 12 elements
 //
-//   example_03_favier_deposition [--case pair|cylinder|taper|all] [--scale f] [--time s] [--out
-//   dir]
+//   example_03_favier_deposition [--case pair|cylinder|taper|all] [--scale f] [--time s]
+//                                [--out dir] [--checkpoint-minutes M] [--resume]
+// Ctrl-C writes a checkpoint of the case running and ends; --resume reports the cases done from
+// their last checkpoints and continues the interrupted one (common/checkpointed_run.hpp).
 #include <pebble/clumps.hpp>
 #include <pebble/shape/generate/profile.hpp>
 
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <common/checkpointed_run.hpp>
+#include <common/run_options.hpp>
 #include <common/side_view.hpp>
 #include <cstdio>
 #include <cstdlib>
@@ -60,7 +64,8 @@ struct summary {
 };
 
 summary deposit(const deposition_case& c, double scale, double duration,
-                const std::filesystem::path& out) {
+                const examples::checkpointing& checkpoints) {
+  const std::filesystem::path& out = checkpoints.directory;
   materials mats;
   const auto glass = mats.add({.density = 2500, .shear_modulus = 8.31e7, .poisson_ratio = 0.3});
   mats.pair(glass, glass, {.restitution = 0.5, .friction = 0.4});
@@ -89,7 +94,8 @@ summary deposit(const deposition_case& c, double scale, double duration,
   sim.time_step(0.2 * sim.rayleigh_time_step());
   sim.skin(0.1 * c.width);
   const auto start = std::chrono::steady_clock::now();
-  sim.run(duration, every(0.05, io::vtk_writer{out / "deposit"}));
+  auto frames = every(0.05, io::vtk_writer{out / "deposit"});
+  examples::run_checkpointed(sim, checkpoints, duration, frames);
   summary s;
   s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   s.simulated = sim.time();
@@ -130,29 +136,19 @@ summary deposit(const deposition_case& c, double scale, double duration,
 
 int main(int argc, char** argv) {
   std::string which = "all";
-  double scale = 1, duration = 1.5;
-  std::filesystem::path out = "out/03_favier_deposition";
-  for (int i = 1; i + 1 < argc; i += 2) {
-    const std::string key = argv[i];
-    if (key == "--case")
-      which = argv[i + 1];
-    else if (key == "--scale")
-      scale = std::atof(argv[i + 1]);
-    else if (key == "--time")
-      duration = std::atof(argv[i + 1]);
-    else if (key == "--out")
-      out = argv[i + 1];
-    else {
-      std::fprintf(stderr, "unknown option %s\n", key.c_str());
-      return 2;
-    }
-  }
+  double scale = 1;
+  const examples::run_options opt = examples::parse_run_options(
+      argc, argv, {0, 1.5, "out/03_favier_deposition"},
+      {{"--case", [&](const std::string& v) { which = v; }},
+       {"--scale", [&](const std::string& v) { scale = std::atof(v.c_str()); }}});
   std::printf("pebble example 03: Favier et al. (1999) deposition of multi-element particles\n");
   for (const auto& c : cases()) {
     if (which != "all" && which != c.name) continue;
-    const auto dir = out / c.name;
-    std::filesystem::create_directories(dir);
-    const summary s = deposit(c, scale, duration, dir);
+    examples::checkpointing checkpoints = opt.checkpoints();
+    checkpoints.directory /= c.name;
+    std::filesystem::create_directories(checkpoints.directory);
+    const summary s = deposit(c, scale, opt.time, checkpoints);
+    const auto& dir = checkpoints.directory;
     std::ofstream text(dir / "summary.txt");
     const auto both = [&](const char* format, auto... values) {
       std::printf(format, values...);
@@ -174,5 +170,6 @@ int main(int argc, char** argv) {
     for (int n : s.orientation) both("%4d", n);
     both("\n                               0.0 ... 1.0 in tenths\n");
   }
-  std::printf("  wrote %s/<case>/deposit.pvd, side_view.svg, summary.txt\n", out.string().c_str());
+  std::printf("  wrote %s/<case>/deposit.pvd, side_view.svg, summary.txt\n",
+              opt.out.string().c_str());
 }

@@ -8,6 +8,8 @@
 // seeds as a ParaView series, and fails (exit code 1) if a seed has left the vessel.
 //
 //   example_05_coater_vessel [--particles N] [--time seconds] [--out directory]
+//                            [--checkpoint-minutes M] [--resume]
+// Ctrl-C writes a checkpoint and ends; --resume continues from it (common/checkpointed_run.hpp).
 //
 // The baffles' length (80 mm) and height above the base (5 mm to 145 mm) are not given by the
 // paper; they are chosen here.
@@ -15,6 +17,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <common/checkpointed_run.hpp>
 #include <common/run_options.hpp>
 #include <cstdio>
 #include <cstdlib>
@@ -30,11 +33,47 @@ struct coater : pebble::defaults {
   using rolling = pebble::rolling::constant_torque;
   using walls = pebble::walls<pebble::wall::cylinder, pebble::wall::disc, pebble::wall::rectangle>;
 };
+using coater_simulation = pebble::simulation<coater>;
+using pebble::vec3;
+
+/// The turning base: the vessel's only disc.
+constexpr pebble::wall_id<pebble::wall::disc> base{0};
+
+/// The torque the base's drive supplies about the axis [N m]: minus the seeds' torque on it.
+double drive_torque(const coater_simulation& s) { return -s.wall_torque(base, vec3::Zero()).z(); }
+
+/// The seeds' mean velocity along the base's rotation [m/s].
+double mean_tangential_speed(const coater_simulation& s) {
+  double tangential = 0;
+  for (const pebble::particle_id p : s.particles()) {
+    const vec3& x = s.position(p);
+    const double rho = std::hypot(x.x(), x.y());
+    if (rho > 0) tangential += (x.x() * s.velocity(p).y() - x.y() * s.velocity(p).x()) / rho;
+  }
+  return tangential / static_cast<double>(s.size());
+}
+
+/// The means of both from time `from` on.
+struct late_means {
+  double from;
+  double torque_sum = 0, speed_sum = 0;
+  int samples = 0;
+
+  void operator()(const coater_simulation& s) {
+    if (s.time() < from) return;
+    torque_sum += drive_torque(s);
+    speed_sum += mean_tangential_speed(s);
+    ++samples;
+  }
+  template <class Archive>
+  void persist(Archive& a) {
+    a(torque_sum, speed_sum, samples);
+  }
+};
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  using pebble::vec3;
   const examples::run_options opt =
       examples::parse_run_options(argc, argv, {1500, 1.0, "out/05_coater_vessel"});
   std::filesystem::create_directories(opt.out);
@@ -46,12 +85,11 @@ int main(int argc, char** argv) {
   mats.pair(seed, steel, {.restitution = 0.69, .friction = 0.3, .rolling_friction = 0.01});
 
   const double radius = 0.15, height = 0.21, clearance = 0.015, d = 0.0075;
-  pebble::simulation<coater> sim{mats};
+  coater_simulation sim{mats};
   sim.gravity({0, 0, -9.81});
   sim.add_wall(pebble::wall::cylinder{.axis = {0, 0, 1}, .radius = radius, .length = height},
                steel);
-  const auto base =
-      sim.add_wall(pebble::wall::disc{.radius = radius, .spin = pebble::wall::rpm(300)}, steel);
+  sim.add_wall(pebble::wall::disc{.radius = radius, .spin = pebble::wall::rpm(300)}, steel);
   // Each baffle runs inwards from 15 mm off the wall at 45 deg to the radius, its inner end
   // trailing the base's rotation: seeds carried round by the base meet its face and are turned
   // along it towards the wall (a choice; the paper gives the angle and the clearance only).
@@ -96,30 +134,14 @@ int main(int argc, char** argv) {
   sim.time_step(0.2 * sim.rayleigh_time_step());
   sim.skin(0.1 * d);
 
-  std::ofstream csv(opt.out / "drive.csv");
-  csv << "time_s,drive_torque_Nm,mean_tangential_speed_m_s\n";
-  double torque_sum = 0, speed_sum = 0;
-  int samples = 0;
-  const auto record = [&](const auto& s) {
-    // The base's drive supplies minus the seeds' torque on it about the axis.
-    const double drive = -s.wall_torque(base, vec3::Zero()).z();
-    double tangential = 0;
-    for (const pebble::particle_id p : s.particles()) {
-      const vec3& x = s.position(p);
-      const double rho = std::hypot(x.x(), x.y());
-      if (rho > 0) tangential += (x.x() * s.velocity(p).y() - x.y() * s.velocity(p).x()) / rho;
-    }
-    tangential /= static_cast<double>(s.size());
-    csv << s.time() << ',' << drive << ',' << tangential << '\n';
-    if (s.time() >= 0.5 * opt.time) {
-      torque_sum += drive;
-      speed_sum += tangential;
-      ++samples;
-    }
-  };
+  auto drive = pebble::every(
+      0.005, pebble::io::series_writer<coater_simulation>(
+                 opt.out / "drive.csv", {{"drive_torque_Nm", drive_torque},
+                                         {"mean_tangential_speed_m_s", mean_tangential_speed}}));
+  auto means = pebble::every(0.005, late_means{0.5 * opt.time});
+  auto frames = pebble::every(0.05, pebble::io::vtk_writer{opt.out / "vessel"});
   const auto start = std::chrono::steady_clock::now();
-  sim.run(opt.time, pebble::every(0.005, record),
-          pebble::every(0.05, pebble::io::vtk_writer{opt.out / "vessel"}));
+  examples::run_checkpointed(sim, opt.checkpoints(), opt.time, drive, means, frames);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
@@ -130,9 +152,10 @@ int main(int argc, char** argv) {
   }
   std::printf("pebble example 05: %zu corn seeds in a coater vessel, base at 300 rpm, %.2f s\n",
               sim.size(), sim.time());
-  std::printf("  drive torque (second half, mean)   %.4f N m\n", torque_sum / samples);
+  const late_means& m = means.observer();
+  std::printf("  drive torque (second half, mean)   %.4f N m\n", m.torque_sum / m.samples);
   std::printf("  mean tangential speed              %.3f m/s (base rim %.2f m/s)\n",
-              speed_sum / samples, pebble::wall::rpm(300) * radius);
+              m.speed_sum / m.samples, pebble::wall::rpm(300) * radius);
   std::printf("  seeds outside the vessel           %d\n", escaped);
   std::printf("  wall time %.2f s, %.3g particle-steps/s, %llu steps\n", seconds,
               static_cast<double>(sim.size()) * static_cast<double>(sim.steps()) / seconds,

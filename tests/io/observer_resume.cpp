@@ -120,13 +120,11 @@ simulation<mesh_config> spheres_on_a_mesh(const test::glass_and_wall& m) {
 TEST_CASE("every stateful observer continues from a checkpoint as if never interrupted") {
   const test::glass_and_wall m;
   const fs::path whole = fresh_directory("whole"), resumed = fresh_directory("resumed");
-  // A run that ends, like every run, with a call after its last step, and a checkpoint then:
-  // the resumed run's call before its first step is a sample as at the start of any run, so
-  // the uninterrupted one is split into two runs at the same step.
+  // One run of 433 steps; the resumed run's call before its first step meets the step the
+  // checkpoint was taken at again, and every observer ignores it (observe/once_per_step.hpp).
   auto reference = quiet_box(m);
   box_observers all(whole, reference.time_step());
-  all.run(reference, 200);
-  all.run(reference, 233);
+  all.run(reference, 433);
 
   const fs::path file = resumed / "state.pebble";
   {
@@ -167,8 +165,7 @@ TEST_CASE("a mesh's triangle loads continue from a checkpoint as if never interr
   };
   auto reference = spheres_on_a_mesh(m);
   auto all = writer(whole, reference);
-  reference.run(150 * reference.time_step(), all);
-  reference.run(150 * reference.time_step(), all);
+  reference.run(300 * reference.time_step(), all);
 
   const fs::path file = resumed.parent_path() / "state.pebble";
   {

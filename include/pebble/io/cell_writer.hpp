@@ -8,6 +8,7 @@
 #include <pebble/core/error.hpp>
 #include <pebble/io/numbered_files.hpp>
 #include <pebble/observe/sampling_grid.hpp>
+#include <pebble/observe/once_per_step.hpp>
 
 #include <filesystem>
 #include <fstream>
@@ -52,6 +53,7 @@ class cell_writer {
 
   template <class Simulation>
   void operator()(const Simulation& sim) {
+    if (!once_.first(sim.steps())) return;
     if (!started_) {
       started_ = true;
       end_ = sim.time() + window_;
@@ -74,7 +76,7 @@ class cell_writer {
   void persist(Archive& a) {
     pebble::detail::persist_shared(a, files_);
     pebble::detail::persist_shared(a, grid_);
-    a(end_, started_);
+    a(end_, started_, once_);
   }
 
  private:
@@ -83,6 +85,7 @@ class cell_writer {
   double window_;
   double end_ = 0;
   bool started_ = false;
+  once_per_step once_;
 };
 
 }  // namespace pebble::io

@@ -98,6 +98,14 @@ inline void write_atomically(const std::filesystem::path& file, const std::strin
   std::filesystem::rename(partial, file);
 }
 
+/// Whether an observer lists its state for a checkpoint. Every observer given to one must: a
+/// closure or struct without a persist member would be copied as its bytes, pointers and
+/// references included, which mean nothing in the process that reads the file. A function
+/// that holds no state goes in as every(interval, f), whose persist holds its schedule.
+template <class Observer>
+inline constexpr bool persists = pebble::detail::self_persisting<Observer,
+                                                                 pebble::detail::archive_writer>;
+
 }  // namespace checkpoint_detail
 
 /// Writes the state of `sim` and of each observer in `observers` (each with a persist member:
@@ -107,6 +115,9 @@ inline void write_atomically(const std::filesystem::path& file, const std::strin
 template <class Sim, class... Observers>
 void save_checkpoint(const Sim& sim, const std::filesystem::path& file,
                      const Observers&... observers) {
+  static_assert((checkpoint_detail::persists<Observers> && ...),
+                "every observer given to a checkpoint needs a persist member (core/archive.hpp); "
+                "wrap a function without state in every()");
   pebble::detail::archive_writer state;
   state(sim);
   state(static_cast<std::uint64_t>(sizeof...(Observers)));
@@ -131,6 +142,9 @@ void save_checkpoint(const Sim& sim, const std::filesystem::path& file,
 template <class Sim, class... Observers>
 void load_checkpoint_bytes(Sim& sim, std::string_view bytes, const std::string& name,
                            Observers&... observers) {
+  static_assert((checkpoint_detail::persists<Observers> && ...),
+                "every observer given to a checkpoint needs a persist member (core/archive.hpp); "
+                "wrap a function without state in every()");
   const auto refuse = [&](const std::string& why) {
     throw invalid_parameter(pebble::detail::concat("checkpoint ", name, ": ", why));
   };

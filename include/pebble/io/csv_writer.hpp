@@ -1,8 +1,10 @@
 #pragma once
 // A CSV time series of the observables (and of the energy ledger when the simulator keeps one),
-// one row per call; continued by a run resumed from a checkpoint (io/csv_output.hpp).
+// one row per call, at most one per step (observe/once_per_step.hpp); continued by a run
+// resumed from a checkpoint (io/csv_output.hpp).
 #include <pebble/io/csv_output.hpp>
 #include <pebble/observe/observables.hpp>
+#include <pebble/observe/once_per_step.hpp>
 
 #include <filesystem>
 #include <string_view>
@@ -15,6 +17,7 @@ class csv_writer {
 
   template <class Simulation>
   void operator()(const Simulation& sim) {
+    if (!once_.first(sim.steps())) return;
     const observables o = observe(sim);
     std::ostream& out = file_.out(header(Simulation::has_energy_ledger));
     out << o.time << ',' << o.kinetic_translational << ',' << o.kinetic_rotational;
@@ -33,7 +36,7 @@ class csv_writer {
   /// Writes or reads how much of the file was written (checkpoints: core/archive.hpp).
   template <class Archive>
   void persist(Archive& a) {
-    a(file_);
+    a(file_, once_);
   }
 
  private:
@@ -48,6 +51,7 @@ class csv_writer {
   }
 
   csv_output file_;
+  once_per_step once_;
 };
 
 }  // namespace pebble::io

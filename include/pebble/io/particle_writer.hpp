@@ -1,5 +1,5 @@
 #pragma once
-// Per-particle CSV snapshots: one file per call, <prefix>_NNNNNN.csv, one row per particle
+// Per-particle CSV snapshots: one file per call (at most one per step), <prefix>_NNNNNN.csv, one row per particle
 // present (by number): id, material, mass, position, velocity, angular velocity, and the shape:
 // the radius of a sphere; the clump type's index, name and orientation of a clump (the axis of
 // an axisymmetric one, the quaternion w, x, y, z of a general one). Columns are named in the
@@ -8,6 +8,7 @@
 #include <pebble/core/particle_id.hpp>
 #include <pebble/core/vec3.hpp>
 #include <pebble/io/numbered_files.hpp>
+#include <pebble/observe/once_per_step.hpp>
 
 #include <cstdint>
 #include <filesystem>
@@ -23,6 +24,7 @@ class particle_writer {
 
   template <class Simulation>
   void operator()(const Simulation& sim) {
+    if (!once_.first(sim.steps())) return;
     std::ofstream out = files_->open_next(".csv");
     out << "time,step,id,material,mass,x,y,z,vx,vy,vz,wx,wy,wz";
     if constexpr (!Simulation::has_orientation)
@@ -58,10 +60,12 @@ class particle_writer {
   template <class Archive>
   void persist(Archive& a) {
     pebble::detail::persist_shared(a, files_);
+    a(once_);
   }
 
  private:
   std::shared_ptr<numbered_files> files_;  // shared so that the writer stays copyable
+  once_per_step once_;
 };
 
 }  // namespace pebble::io

@@ -1,11 +1,12 @@
 #pragma once
 // A CSV time series of any measurements: named columns, each a function of the simulation,
-// written one row per call after the time (wrap in every() for a sampling interval). For the
-// quantities that are one number per state: a packing fraction, a void ratio, a heap's angle,
-// a wall's load, the particles removed so far. Continued by a run resumed from a checkpoint
-// (io/csv_output.hpp).
+// written one row per call (at most one per step: observe/once_per_step.hpp) after the time
+// (wrap in every() for a sampling interval). For the quantities that are one number per state:
+// a packing fraction, a void ratio, a heap's angle, a wall's load, the particles removed so
+// far. Continued by a run resumed from a checkpoint (io/csv_output.hpp).
 #include <pebble/core/error.hpp>
 #include <pebble/io/csv_output.hpp>
+#include <pebble/observe/once_per_step.hpp>
 
 #include <filesystem>
 #include <functional>
@@ -35,6 +36,7 @@ class series_writer {
   }
 
   void operator()(const Simulation& sim) {
+    if (!once_.first(sim.steps())) return;
     std::ostream& out = file_.out(header_);
     out << sim.time();
     for (const column& c : columns_) out << ',' << c.value(sim);
@@ -45,13 +47,14 @@ class series_writer {
   /// Writes or reads how much of the file was written (checkpoints: core/archive.hpp).
   template <class Archive>
   void persist(Archive& a) {
-    a(file_);
+    a(file_, once_);
   }
 
  private:
   csv_output file_;
   std::vector<column> columns_;
   std::string header_ = "time";
+  once_per_step once_;
 };
 
 }  // namespace pebble::io

@@ -7,6 +7,7 @@
 #include <pebble/detail/wall_store.hpp>
 #include <pebble/io/interval_series.hpp>
 #include <pebble/wall/mesh.hpp>
+#include <pebble/observe/once_per_step.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -26,6 +27,7 @@ class triangle_load_writer {
   /// loads of the last evaluation.
   template <class Simulation>
   void operator()(const Simulation& sim) {
+    if (!once_.first(sim.steps())) return;
     if (!series_.started()) {
       series_.start(sim.time(), "time,triangle,force_x,force_y,force_z,normal_stress,samples");
       return;
@@ -56,11 +58,12 @@ class triangle_load_writer {
   /// core/archive.hpp).
   template <class Archive>
   void persist(Archive& a) {
-    a(series_, sum_, samples_);
+    a(series_, sum_, samples_, once_);
   }
 
  private:
   interval_series series_;
+  once_per_step once_;
   wall_id<wall::mesh> wall_;
   std::vector<vec3> sum_;
   std::uint64_t samples_ = 0;

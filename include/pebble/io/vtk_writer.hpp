@@ -8,6 +8,7 @@
 #include <pebble/core/vec3.hpp>
 #include <pebble/io/text_io.hpp>
 #include <pebble/wall/surface_mesh.hpp>
+#include <pebble/observe/once_per_step.hpp>
 
 #include <cstdint>
 #include <cstdio>
@@ -32,6 +33,7 @@ class vtk_writer {
 
   template <class Simulation>
   void operator()(const Simulation& sim) {
+    if (!once_.first(sim.steps())) return;
     if (!prefix_.parent_path().empty()) std::filesystem::create_directories(prefix_.parent_path());
     char suffix[32];
     std::snprintf(suffix, sizeof suffix, "_%06zu.vtp", frames_.size());
@@ -50,7 +52,7 @@ class vtk_writer {
   /// from a checkpoint numbers its frames on and lists the earlier ones in the collection.
   template <class Archive>
   void persist(Archive& a) {
-    a(frames_);
+    a(frames_, once_);
   }
   std::filesystem::path collection() const { return prefix_.string() + ".pvd"; }
 
@@ -199,6 +201,7 @@ class vtk_writer {
 
   std::filesystem::path prefix_;
   std::vector<frame> frames_;
+  once_per_step once_;
 };
 
 }  // namespace pebble::io

@@ -6,6 +6,7 @@
 #include <pebble/core/error.hpp>
 #include <pebble/io/interval_series.hpp>
 #include <pebble/observe/wall_load_average.hpp>
+#include <pebble/observe/once_per_step.hpp>
 
 #include <filesystem>
 
@@ -25,6 +26,7 @@ class wall_load_writer {
   /// each later one samples the wall's last load.
   template <class Simulation>
   void operator()(const Simulation& sim) {
+    if (!once_.first(sim.steps())) return;
     if (!series_.started()) {
       series_.start(sim.time(), "time,force_x,force_y,force_z,torque_x,torque_y,torque_z,samples");
       return;
@@ -44,11 +46,12 @@ class wall_load_writer {
   /// core/archive.hpp).
   template <class Archive>
   void persist(Archive& a) {
-    a(series_, average_);
+    a(series_, average_, once_);
   }
 
  private:
   interval_series series_;
+  once_per_step once_;
   wall_load_average<Kind> average_;
 };
 

@@ -12,6 +12,7 @@
 #include <pebble/core/vec3.hpp>
 #include <pebble/observe/packing.hpp>
 #include <pebble/wall/direction.hpp>
+#include <pebble/observe/once_per_step.hpp>
 
 #include <algorithm>
 #include <array>
@@ -200,9 +201,10 @@ class sampling_grid {
     samples_ = 0;
   }
 
-  /// Adds the current state as one sample.
+  /// Adds the current state as one sample (once per step: observe/once_per_step.hpp).
   template <class Simulation>
   void operator()(const Simulation& sim) {
+    if (!once_.first(sim.steps())) return;
     ++samples_;
     cell_of_slot_.assign(sim.size(), none);
     for (const particle_id p : sim.particles()) {
@@ -242,7 +244,7 @@ class sampling_grid {
   /// histogram's bins are the program's, and must match.
   template <class Archive>
   void persist(Archive& a) {
-    a(count_, sum_, squares_, solid_, contacts_, bins_, samples_);
+    a(count_, sum_, squares_, solid_, contacts_, bins_, samples_, once_);
     const std::size_t n = layout_.size(), bins = histogram_ ? n * histogram_->bins : 0;
     a.require(count_.size() == n && sum_.size() == n && squares_.size() == n &&
                   solid_.size() == n && contacts_.size() == n && bins_.size() == bins,
@@ -283,6 +285,7 @@ class sampling_grid {
   std::vector<vec3> sum_, squares_;
   std::vector<std::size_t> cell_of_slot_;
   std::size_t samples_ = 0;
+  once_per_step once_;
 };
 
 }  // namespace pebble
