@@ -844,7 +844,7 @@ class simulation {
     const verdict v = neighbors_.check(bodies_);
     if (v == verdict::non_finite) detail::report_non_finite(bodies_, numbering_, now());
     guard_.watch(walls_, neighbors_);
-    if (guard_.exceeded(neighbors_.motion())) guard_.report(bodies_, numbering_, now(), dt_);
+    guard_.check(bodies_, work_, numbering_, now(), dt_);
     if (v == verdict::rebuild) rebuild_lists();
   }
 

@@ -35,7 +35,7 @@ namespace pebble::io {
 
 /// The version of the checkpoint format this build writes and the only one it reads. It
 /// changes whenever the state of any part of the simulator changes its layout.
-inline constexpr std::uint32_t checkpoint_format = 1;
+inline constexpr std::uint32_t checkpoint_format = 2;
 
 namespace checkpoint_detail {
 

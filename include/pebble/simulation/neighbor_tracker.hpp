@@ -161,12 +161,8 @@ class neighbor_tracker {
       report.largest_displacement2 =
           std::max(report.largest_displacement2, (x[e] - reference_[e]).squaredNorm());
     double checksum = 0;
-    for (std::uint32_t b = 0; b < bodies.size(); ++b) {
-      const vec3 w = bodies.angular_velocity_of(b);
-      report.largest_speed2 = std::max(report.largest_speed2, bodies.velocity[b].squaredNorm());
-      report.largest_spin2 = std::max(report.largest_spin2, w.squaredNorm());
-      checksum += bodies.velocity[b].sum() + w.sum();
-    }
+    for (std::uint32_t b = 0; b < bodies.size(); ++b)
+      checksum += bodies.velocity[b].sum() + bodies.angular_velocity_of(b).sum();
     report.finite = std::isfinite(checksum) && std::isfinite(report.largest_displacement2);
     return report;
   }

@@ -8,9 +8,12 @@
 // springs then, a fall across the scene's extent, and twice the surface speed of its fastest
 // wall since then (a bounce off it). The guard stops the run when a body moves `factor` times
 // faster than that, or spins `factor` times faster than that speed rolling on its smallest
-// element would make it plus the fastest spin then and the fastest wall's. It holds the limits;
-// the bodies, walls and neighbour tracker are given to it.
+// element would make it plus the fastest spin then and the fastest wall's. Such growth takes
+// many steps, so the bodies are checked every check_interval evaluations: a sixteenth of a
+// pass over the velocities per step, the runaway stopped at most 15 steps later. It holds the
+// limits; the bodies, walls and neighbour tracker are given to it.
 #include <pebble/core/error.hpp>
+#include <pebble/core/index_range.hpp>
 #include <pebble/core/vec3.hpp>
 #include <pebble/detail/particle_numbering.hpp>
 #include <pebble/simulation/failure_reports.hpp>
@@ -19,6 +22,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <vector>
 
 namespace pebble::detail {
 
@@ -92,13 +96,43 @@ class runaway_guard {
   double speed_limit() const noexcept { return speed_limit_; }
   double spin_limit() const noexcept { return spin_limit_; }
 
-  /// Whether the fused pass's report (or the tracker's measurement) found a body beyond a limit.
-  template <class Report>
-  bool exceeded(const Report& r) const noexcept {
-    return r.largest_speed2 > speed_limit_ * speed_limit_ ||
-           r.largest_spin2 > spin_limit_ * spin_limit_;
+  /// Evaluations between two checks of the bodies.
+  static constexpr std::uint32_t check_interval = 16;
+
+  /// Every evaluation: every check_interval-th, stops the run if a body moves or spins beyond
+  /// its limit. Each thread of `work` looks at an even share of the bodies (those whose
+  /// velocities its cache holds). The spins are those the last move stored (a clump's, derived
+  /// from its angular momentum then, may trail the kick after it by half a step; growth
+  /// without bound does not hide in half a step).
+  template <class Bodies, class Work>
+  void check(const Bodies& bodies, Work& work, const particle_numbering& numbering, run_position at,
+             double time_step) {
+    if (++since_check_ < check_interval) return;
+    since_check_ = 0;
+    const double speed2 = speed_limit_ * speed_limit_, spin2 = spin_limit_ * spin_limit_;
+    const auto count = static_cast<std::uint32_t>(bodies.size());
+    beyond_.assign(work.threads(), 0);
+    auto look = [&](unsigned t) {
+      const index_range r = share_of(count, work.threads(), t);
+      for (std::uint32_t b = r.first; b < r.last; ++b)
+        if (bodies.velocity[b].squaredNorm() > speed2 ||
+            bodies.angular_velocity[b].squaredNorm() > spin2)
+          beyond_[t] = 1;
+    };
+    work.in_parallel(look);
+    for (const char found : beyond_)
+      if (found) report(bodies, numbering, at, time_step);
   }
 
+  /// Writes or reads the scales the limits derive from (checkpoints: core/archive.hpp).
+  template <class Archive>
+  void persist(Archive& a) {
+    a(factor_, initial_speed_, initial_spin_, release_speed_, fall2_, wall_speed_, wall_spin_,
+      smallest_, creep_, since_check_);
+    if constexpr (Archive::loading) update();
+  }
+
+ private:
   /// Names the body furthest beyond its limit and stops the run.
   template <class Bodies>
   [[noreturn]] void report(const Bodies& bodies, const particle_numbering& numbering,
@@ -126,14 +160,6 @@ class runaway_guard {
         "(simulation::runaway_factor sets the factor)"));
   }
 
-  /// Writes or reads the scales and limits (checkpoints: core/archive.hpp).
-  template <class Archive>
-  void persist(Archive& a) {
-    a(factor_, initial_speed_, initial_spin_, release_speed_, fall2_, wall_speed_, wall_spin_,
-      smallest_, creep_, speed_limit_, spin_limit_);
-  }
-
- private:
   void update() noexcept {
     const double speed =
         std::sqrt(initial_speed_ * initial_speed_ + release_speed_ * release_speed_ + fall2_ +
@@ -151,6 +177,8 @@ class runaway_guard {
   double smallest_ = std::numeric_limits<double>::infinity(), creep_ = 0;
   double speed_limit_ = std::numeric_limits<double>::infinity();
   double spin_limit_ = std::numeric_limits<double>::infinity();
+  std::uint32_t since_check_ = 0;  ///< evaluations since the last check
+  std::vector<char> beyond_;       ///< per thread: it found a body beyond a limit
 };
 
 }  // namespace pebble::detail

@@ -405,7 +405,7 @@ struct clump_bodies {
     // scheme can interleave them, then everything else.
     for (std::uint32_t b = r.first; b < r.last; ++b) angular_momentum[b] += before * torque[b];
     turn(drift_time, r);
-    double largest = 0, checksum = 0, speed2 = 0, spin2 = 0;
+    double largest = 0, checksum = 0;
     // The new state is kept in locals and only stored: read back, a vector stored in parts
     // cannot be forwarded to its load, which stalled this loop.
     for (std::uint32_t b = r.first; b < r.last; ++b) {
@@ -425,12 +425,9 @@ struct clump_bodies {
       place_elements(b, x, frame, [&](std::uint32_t e, const vec3& placed) {
         largest = std::max(largest, (placed - reference[e]).squaredNorm());
       });
-      const double v2 = v.squaredNorm(), w2 = angular_velocity[b].squaredNorm();
-      speed2 = std::max(speed2, v2);  // the squares: as for spheres
-      spin2 = std::max(spin2, w2);
-      checksum += v2 + w2 + l.sum();
+      checksum += v.sum() + l.sum();
     }
-    return {largest, speed2, spin2, std::isfinite(checksum) && std::isfinite(largest)};
+    return {largest, std::isfinite(checksum) && std::isfinite(largest)};
   }
 
   /// Turns the bodies of r for h at their current angular momentum, eight at a time where the

@@ -211,19 +211,15 @@ struct sphere_bodies {
     }
   }
 
-  /// What advance() learnt on its pass: the largest squared displacement from `reference`,
-  /// the largest squared speed and spin (simulation/runaway_guard.hpp) and whether every
-  /// velocity is finite.
+  /// What advance() learnt on its pass: the largest squared displacement from `reference` and
+  /// whether every velocity is finite.
   struct advance_report {
     double largest_displacement2 = 0;
-    double largest_speed2 = 0, largest_spin2 = 0;
     bool finite = true;
 
     /// The report of two passes over disjoint ranges.
     void merge(const advance_report& other) noexcept {
       largest_displacement2 = std::max(largest_displacement2, other.largest_displacement2);
-      largest_speed2 = std::max(largest_speed2, other.largest_speed2);
-      largest_spin2 = std::max(largest_spin2, other.largest_spin2);
       finite = finite && other.finite;
     }
   };
@@ -233,7 +229,7 @@ struct sphere_bodies {
   PEBBLE_HOT advance_report advance(double before, double drift_time, double after,
                                     const vec3& gravity, const std::vector<vec3>& reference,
                                     index_range r) noexcept {
-    double largest = 0, checksum = 0, speed2 = 0, spin2 = 0;
+    double largest = 0, checksum = 0;
     const double spin_time = before + after;  // a sphere's orientation is not tracked
     for (std::uint32_t i = r.first; i < r.last; ++i) {
       const vec3 a = gravity + inverse_mass[i] * force[i];
@@ -248,14 +244,9 @@ struct sphere_bodies {
         angular_velocity[i] += spin_time * inverse_inertia[i] * torque[i];
       }
       largest = std::max(largest, (position[i] - reference[i]).squaredNorm());
-      // The squares serve the runaway guard and, summed, the finiteness test (a square that
-      // overflows is named by report_non_finite as the fastest body).
-      const double v2 = velocity[i].squaredNorm(), w2 = angular_velocity[i].squaredNorm();
-      speed2 = std::max(speed2, v2);
-      spin2 = std::max(spin2, w2);
-      checksum += v2 + w2;
+      checksum += velocity[i].sum() + angular_velocity[i].sum();
     }
-    return {largest, speed2, spin2, std::isfinite(checksum) && std::isfinite(largest)};
+    return {largest, std::isfinite(checksum) && std::isfinite(largest)};
   }
 
   void keep_previous_loads() noexcept { state::keep_previous_loads(force, torque, previous); }
