@@ -22,6 +22,7 @@
 #include <pebble/simulation/estimates.hpp>
 #include <pebble/simulation/failure_reports.hpp>
 #include <pebble/simulation/neighbor_tracker.hpp>
+#include <pebble/simulation/overlap_survey.hpp>
 #include <pebble/simulation/runaway_guard.hpp>
 #include <pebble/simulation/scene_checks.hpp>
 #include <pebble/simulation/system.hpp>
@@ -779,40 +780,18 @@ class simulation {
     guard_.bound(bodies_, neighbors_, gravity_, dt_);
   }
 
-  /// Surveys the contacts once per scene change: returns the fastest speed a released spring
-  /// would part its pair at, sqrt(2 U / m*) (a scale for the runaway guard), and warns of
-  /// contacts that start deeper than deep_overlap times R* (bodies placed into each other),
-  /// giving that speed for the deepest.
+  /// Surveys the touching contacts after a scene change (simulation/overlap_survey.hpp):
+  /// warns about those that start deep, and returns the fastest speed any would give its pair.
   double survey_overlaps() const {
-    static constexpr double deep_overlap = 0.05;
-    std::size_t deep = 0;
-    double worst = 0, speed = 0, fastest = 0;
-    std::uint32_t first = 0, second = 0;
+    detail::overlap_survey survey;
     const contact_law& law = pass_.contact_law();
     visit_touching([&](const detail::contact_frame& f, const pair_entry& p, const history_type&,
                        const vec3&, std::uint32_t i, std::uint32_t j) {
-      const contact::geometry g = detail::geometry_of<separate_drift>(f, 0.0);
-      const double release = std::sqrt(2 * law.normal_energy(g, p.contact) / f.effective_mass);
-      fastest = std::max(fastest, release);
-      const double depth = f.overlap / f.effective_radius;
-      if (!(depth > deep_overlap)) return;
-      ++deep;
-      if (depth <= worst) return;
-      worst = depth;
-      first = i;
-      second = j;
-      speed = release;
+      survey.add(f, law.normal_energy(detail::geometry_of<separate_drift>(f, 0.0), p.contact), i,
+                 j);
     });
-    if (deep == 0) return fastest;
-    const std::string other = second == detail::contact_record::wall
-                                  ? std::string("a wall")
-                                  : detail::concat("particle #", numbering_.particle_at(second));
-    warn(detail::concat(deep, " contacts start deeper than ", deep_overlap,
-                        " of their effective radius; the deepest, particle #",
-                        numbering_.particle_at(first), " with ", other, ", by ", worst,
-                        " of it: released, its spring would part them at about ", speed,
-                        " m/s (place the bodies apart, or let them settle with a small step)"));
-    return fastest;
+    if (survey.found_deep()) warn(survey.warning(numbering_));
+    return survey.fastest_release();
   }
 
   /// The whole steps of dt in `duration` (rounded), refused naming `what` when negative or more
