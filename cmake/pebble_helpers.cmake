@@ -10,6 +10,11 @@ function(pebble_strict_warnings target)
                                            -Wno-sign-conversion -Werror)
 endfunction()
 
+# The optimisation of the test executables, after the build type's. The suite checks results,
+# not speed (the benchmarks and examples build as configured, -O3 in Release), and its run
+# takes about as long at -O1 while its build, most of the CI's time, takes a third less.
+set(PEBBLE_TEST_OPTIMISATION "-O1" CACHE STRING "optimisation flag of pebble's test programs")
+
 # pebble_add_test(<name> SOURCES <files...> [LABELS <labels...>] [LIBS <targets...>]
 #                 [ARGS <arguments of the test run...>])
 # One executable per call; doctest's main comes from tests/support/main.cpp.
@@ -17,6 +22,7 @@ function(pebble_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LABELS;LIBS;ARGS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE pebble_test_main ${ARG_LIBS})
+  target_compile_options(${name} PRIVATE ${PEBBLE_TEST_OPTIMISATION})
   pebble_strict_warnings(${name})
   add_test(NAME ${name} COMMAND ${name} ${ARG_ARGS})
   if(ARG_LABELS)
