@@ -6,7 +6,9 @@
 // ends with exit code 130. With --resume the program sets its scene up as usual and resumes in
 // the newest phase that has a checkpoint: the phases before it are in that checkpoint, the
 // phase continues from it bit for bit, its observers (their schedules, frame numbers, CSV
-// rows, sums) included, and the phases after it run as usual.
+// rows, sums) included, and the phases after it run as usual. Resume with the options of the
+// interrupted run: the particles come from the checkpoint, but the walls, the end time and the
+// output directory from the command line.
 #include <pebble/io/checkpoints.hpp>
 #include <pebble/observe/interrupt.hpp>
 
