@@ -1,17 +1,20 @@
 // Mass properties of clumps against closed forms (docs/physics/clumps.md).
 #include <pebble/shape/axisymmetric_clump.hpp>
 #include <pebble/shape/clump.hpp>
+#include <pebble/shape/summed_spheres.hpp>
 
 #include <doctest/doctest.h>
 
 #include <cmath>
 #include <numbers>
+#include <support/approx.hpp>
 #include <support/errors.hpp>
 
 namespace {
 
 using namespace pebble;
 using namespace pebble::shape;
+using pebble::test::relative;
 constexpr double pi = std::numbers::pi;
 
 /// Volume of the lens shared by two spheres of radius r at distance d (d < 2r).
@@ -23,14 +26,14 @@ double lens(double r, double d) {
 
 TEST_CASE("one sphere: V = 4/3 pi r^3, I = 2/5 V r^2, exactly") {
   const axisymmetric_clump a("ball", {{0.3, 0.01}});
-  CHECK(a.volume() == doctest::Approx(4.0 / 3 * pi * 1e-6).epsilon(1e-14));
-  CHECK(a.axial_inertia() == doctest::Approx(0.4 * a.volume() * 1e-4).epsilon(1e-13));
-  CHECK(a.transverse_inertia() == doctest::Approx(0.4 * a.volume() * 1e-4).epsilon(1e-13));
+  CHECK(a.volume() == relative(4.0 / 3 * pi * 1e-6, 1e-14));
+  CHECK(a.axial_inertia() == relative(0.4 * a.volume() * 1e-4, 1e-13));
+  CHECK(a.transverse_inertia() == relative(0.4 * a.volume() * 1e-4, 1e-13));
   CHECK(a.centroid_offset() == doctest::Approx(0.3));
   CHECK(a.elements()[0].offset == doctest::Approx(0).scale(1e-2));
   const clump c("ball", {{{1, 2, 3}, 0.01}});
-  CHECK(c.volume() == doctest::Approx(4.0 / 3 * pi * 1e-6).epsilon(1e-14));
-  CHECK(c.principal_inertia().x() == doctest::Approx(0.4 * c.volume() * 1e-4).epsilon(1e-14));
+  CHECK(c.volume() == relative(4.0 / 3 * pi * 1e-6, 1e-14));
+  CHECK(c.principal_inertia().x() == relative(0.4 * c.volume() * 1e-4, 1e-14));
   CHECK((c.centroid() - vec3(1, 2, 3)).norm() < 1e-15);
 }
 
@@ -38,15 +41,13 @@ TEST_CASE("two touching equal spheres: twice one sphere, parallel axes") {
   const double r = 0.01;
   const axisymmetric_clump a("pair", {{0, r}, {2 * r, r}});
   const double v1 = 4.0 / 3 * pi * r * r * r;
-  CHECK(a.volume() == doctest::Approx(2 * v1).epsilon(1e-13));
-  CHECK(a.axial_inertia() == doctest::Approx(2 * 0.4 * v1 * r * r).epsilon(1e-13));
-  CHECK(a.transverse_inertia() ==
-        doctest::Approx(2 * (0.4 * v1 * r * r + v1 * r * r)).epsilon(1e-13));
+  CHECK(a.volume() == relative(2 * v1, 1e-13));
+  CHECK(a.axial_inertia() == relative(2 * 0.4 * v1 * r * r, 1e-13));
+  CHECK(a.transverse_inertia() == relative(2 * (0.4 * v1 * r * r + v1 * r * r), 1e-13));
   const clump c("pair", {{{0, 0, 0}, r}, {{2 * r, 0, 0}, r}});
-  CHECK(c.volume() == doctest::Approx(2 * v1).epsilon(1e-4));
-  CHECK(c.principal_inertia().x() == doctest::Approx(2 * 0.4 * v1 * r * r).epsilon(1e-4));
-  CHECK(c.principal_inertia().z() ==
-        doctest::Approx(2 * (0.4 * v1 * r * r + v1 * r * r)).epsilon(1e-4));
+  CHECK(c.volume() == relative(2 * v1, 1e-4));
+  CHECK(c.principal_inertia().x() == relative(2 * 0.4 * v1 * r * r, 1e-4));
+  CHECK(c.principal_inertia().z() == relative(2 * (0.4 * v1 * r * r + v1 * r * r), 1e-4));
 }
 
 TEST_CASE("two overlapping equal spheres: the lens formula, and the inertia by hand") {
@@ -57,7 +58,7 @@ TEST_CASE("two overlapping equal spheres: the lens formula, and the inertia by h
   //   I_a = 2 int_0^{d/2+r} pi/2 rho^4 dz,  I_t = 2 int (pi/4 rho^4 + pi rho^2 z^2) dz.
   const double r = 0.01, d = 0.012, c = d / 2;
   const axisymmetric_clump a("lens", {{-c, r}, {c, r}});
-  CHECK(a.volume() == doctest::Approx(2 * 4.0 / 3 * pi * r * r * r - lens(r, d)).epsilon(1e-12));
+  CHECK(a.volume() == relative(2 * 4.0 / 3 * pi * r * r * r - lens(r, d), 1e-12));
   // u = z - c in [-c, r]: int (r^2 - u^2)^2 du and int (r^2 - u^2)(u + c)^2 du in closed form.
   const auto f4 = [&](double u) {
     return r * r * r * r * u - 2 * r * r * u * u * u / 3 + u * u * u * u * u / 5;
@@ -68,18 +69,53 @@ TEST_CASE("two overlapping equal spheres: the lens formula, and the inertia by h
            c * u * u * u * u / 2 - u * u * u * u * u / 5;
   };
   const double q = f4(r) - f4(-c), m2 = f2z2(r) - f2z2(-c);
-  CHECK(a.axial_inertia() == doctest::Approx(2 * pi / 2 * q).epsilon(1e-12));
-  CHECK(a.transverse_inertia() == doctest::Approx(2 * (pi / 4 * q + pi * m2)).epsilon(1e-12));
+  CHECK(a.axial_inertia() == relative(2 * pi / 2 * q, 1e-12));
+  CHECK(a.transverse_inertia() == relative(2 * (pi / 4 * q + pi * m2), 1e-12));
   const clump g("lens", {{{0, 0, -c}, r}, {{0, 0, c}, r}});
-  CHECK(g.volume() == doctest::Approx(a.volume()).epsilon(1e-4));
-  CHECK(g.principal_inertia().x() == doctest::Approx(a.axial_inertia()).epsilon(1e-4));
-  CHECK(g.principal_inertia().y() == doctest::Approx(a.transverse_inertia()).epsilon(1e-4));
-  CHECK(g.principal_inertia().z() == doctest::Approx(a.transverse_inertia()).epsilon(1e-4));
+  CHECK(g.volume() == relative(a.volume(), 1e-4));
+  CHECK(g.principal_inertia().x() == relative(a.axial_inertia(), 1e-4));
+  CHECK(g.principal_inertia().y() == relative(a.transverse_inertia(), 1e-4));
+  CHECK(g.principal_inertia().z() == relative(a.transverse_inertia(), 1e-4));
   // Favier's sum counts the lens twice.
   const axisymmetric_clump f("lens", {{-c, r}, {c, r}},
                              axisymmetric_clump::mass_model::sum_of_spheres);
-  CHECK(f.volume() == doctest::Approx(2 * 4.0 / 3 * pi * r * r * r).epsilon(1e-14));
-  CHECK(f.volume() - a.volume() == doctest::Approx(lens(r, d)).epsilon(1e-10));
+  CHECK(f.volume() == relative(2 * 4.0 / 3 * pi * r * r * r, 1e-14));
+  CHECK(f.volume() - a.volume() == relative(lens(r, d), 1e-10));
+}
+
+TEST_CASE(
+    "Favier's summed spheres for a general clump: a triangle by hand, an axis as the axial sum") {
+  // Three equal spheres of radius r on an equilateral triangle of side s in the (x, y) plane,
+  // overlapping pairwise (s < 2r) but with no region shared by all three (s / sqrt(3) > r):
+  // V = 3 V_s, centroid at the triangle's centre, and by the parallel
+  // axes, I_zz = 3 (2/5 V_s r^2 + V_s s^2 / 3), I_xx = I_yy = 3 (2/5 V_s r^2) + V_s s^2 / 2.
+  const double r = 0.004, s = 0.0075, vs = 4.0 / 3 * pi * r * r * r;
+  const vec3 shift(0.01, -0.02, 0.003);
+  std::vector<element> triangle;
+  for (int k = 0; k < 3; ++k) {
+    const double angle = 2 * pi * k / 3;
+    triangle.push_back({shift + s / std::sqrt(3.0) * vec3(std::cos(angle), std::sin(angle), 0), r});
+  }
+  const mass_properties m = summed_spheres(triangle);
+  CHECK(m.volume == relative(3 * vs, 1e-14));
+  CHECK((m.centroid - shift).norm() < 1e-15);
+  CHECK(m.inertia(2, 2) == relative(3 * (0.4 * vs * r * r + vs * s * s / 3), 1e-13));
+  CHECK(m.inertia(0, 0) == relative(1.2 * vs * r * r + vs * s * s / 2, 1e-13));
+  CHECK(m.inertia(1, 1) == relative(m.inertia(0, 0), 1e-13));
+  CHECK(std::abs(m.inertia(0, 1)) < 1e-12 * m.inertia(0, 0));
+  // The union counts the overlaps once: the summed model over-counts by the three lenses.
+  const clump exact("triangle", triangle), summed("triangle", triangle, m);
+  CHECK(summed.volume() - exact.volume() == relative(3 * lens(r, s), 1e-4));
+
+  // Elements on an axis: the same numbers as the axisymmetric clump's sum_of_spheres.
+  const std::vector<axial_element> axial{{-0.004, 0.003}, {0.001, 0.004}, {0.005, 0.002}};
+  std::vector<element> on_z;
+  for (const auto& e : axial) on_z.push_back({{0, 0, e.offset}, e.radius});
+  const axisymmetric_clump favier("chain", axial, axisymmetric_clump::mass_model::sum_of_spheres);
+  const clump general("chain", on_z, summed_spheres(on_z));
+  CHECK(general.volume() == relative(favier.volume(), 1e-14));
+  CHECK(general.principal_inertia().x() == relative(favier.axial_inertia(), 1e-12));
+  CHECK(general.principal_inertia().z() == relative(favier.transverse_inertia(), 1e-12));
 }
 
 TEST_CASE("a dense chain of spheres converges to the cylinder it fills") {
@@ -106,8 +142,8 @@ TEST_CASE("a dense chain of spheres converges to the cylinder it fills") {
     previous_error = error;
     if (n == 128) {
       CHECK(error < 1e-3);
-      CHECK(c.axial_inertia() == doctest::Approx(axial).epsilon(2e-3));
-      CHECK(c.transverse_inertia() == doctest::Approx(transverse).epsilon(2e-3));
+      CHECK(c.axial_inertia() == relative(axial, 2e-3));
+      CHECK(c.transverse_inertia() == relative(transverse, 2e-3));
     }
   }
 }
@@ -122,17 +158,15 @@ TEST_CASE("the general integrator agrees with the exact axisymmetric one on axis
   for (const auto& a : layout) e.push_back({vec3(0.1, 0, 0) + a.offset * axis, a.radius});
   const clump general("taper", e);
   CHECK(general.error_estimate() < clump::default_tolerance);
-  CHECK(general.volume() == doctest::Approx(exact.volume()).epsilon(1e-4));
+  CHECK(general.volume() == relative(exact.volume(), 1e-4));
   // Axial moment is the smallest; the two transverse ones are equal.
-  CHECK(general.principal_inertia().x() == doctest::Approx(exact.axial_inertia()).epsilon(1e-4));
-  CHECK(general.principal_inertia().y() ==
-        doctest::Approx(exact.transverse_inertia()).epsilon(1e-4));
-  CHECK(general.principal_inertia().z() ==
-        doctest::Approx(exact.transverse_inertia()).epsilon(1e-4));
+  CHECK(general.principal_inertia().x() == relative(exact.axial_inertia(), 1e-4));
+  CHECK(general.principal_inertia().y() == relative(exact.transverse_inertia(), 1e-4));
+  CHECK(general.principal_inertia().z() == relative(exact.transverse_inertia(), 1e-4));
   const vec3 centroid = vec3(0.1, 0, 0) + exact.centroid_offset() * axis;
   CHECK((general.centroid() - centroid).norm() < 1e-4 * 0.016);
   // The body x axis (smallest moment) is the symmetry axis.
-  CHECK(std::abs((general.frame() * vec3::UnitX()).dot(axis)) == doctest::Approx(1).epsilon(1e-6));
+  CHECK(std::abs((general.frame() * vec3::UnitX()).dot(axis)) == relative(1, 1e-6));
 }
 
 TEST_CASE("moments equal within the integration error are made equal; distinct ones are kept") {
@@ -156,12 +190,12 @@ TEST_CASE("moments equal within the integration error are made equal; distinct o
   };
   const vec3 near = supplied({1, 1 + 1e-13, 2});
   CHECK(near.x() == near.y());
-  CHECK(near.x() == doctest::Approx(1 + 0.5e-13).epsilon(1e-15));
+  CHECK(near.x() == relative(1 + 0.5e-13, 1e-15));
   CHECK(near.z() == 2);
   const vec3 spherical = supplied({1, 1 + 1e-13, 1 - 1e-13});
   CHECK((spherical.x() == spherical.y() && spherical.y() == spherical.z()));
   const vec3 apart = supplied({1, 1 + 1e-6, 2});
-  CHECK(apart.y() - apart.x() == doctest::Approx(1e-6).epsilon(1e-6));
+  CHECK(apart.y() - apart.x() == relative(1e-6, 1e-6));
 }
 
 TEST_CASE("bad clumps are refused naming the type and the element") {
