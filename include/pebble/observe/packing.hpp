@@ -3,7 +3,10 @@
 // region counts with its whole volume (a sphere's, or a clump's exact union); a body the region
 // cuts counts with the share of a fixed quadrature lattice of its union that lies inside (lattice
 // points of 16 per diameter in every element, each point counted once per body), so a body half
-// inside counts half and the error on a cut body is near 1e-3 of its volume. The core fraction
+// inside counts half; a thin slice is resolved to a lattice layer (a cap 0.3 r deep to 2 % of the
+// body's volume), and over the many bodies a region cuts such errors average out (2e-3 on a
+// lattice cut into eighths, tested). The solid fraction by point sampling, geometric whatever
+// the mass model, is observe/solid_fraction.hpp. The core fraction
 // of a bed in a box, by centre counting, is kept for the pour benchmarks.
 #include <pebble/core/particle_id.hpp>
 #include <pebble/core/vec3.hpp>
