@@ -25,16 +25,23 @@ struct run_options {
 
 /// An example's own options: each takes a value, given to its function.
 using own_options = std::map<std::string, std::function<void(const std::string&)>>;
+/// An example's own flags: options without a value.
+using own_flags = std::map<std::string, std::function<void()>>;
 
 /// The options given on the command line, the others as in `defaults`.
 inline run_options parse_run_options(int argc, char** argv, run_options defaults,
-                                     const own_options& own = {}) {
+                                     const own_options& own = {}, const own_flags& flags = {}) {
   run_options o = defaults;
   for (int i = 1; i < argc; i += 2) {
     const std::string key = argv[i];
     if (key == "--resume") {
       o.resume = true;
       --i;  // a flag: no value follows
+      continue;
+    }
+    if (const auto flag = flags.find(key); flag != flags.end()) {
+      flag->second();
+      --i;
       continue;
     }
     if (i + 1 == argc) {

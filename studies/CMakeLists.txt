@@ -1,0 +1,18 @@
+# The seed studies: programs that set up the scenes of the papers pebble exists for, run them
+# and measure what the papers measure (docs/studies/). Each has a small size in the test suite
+# and a script for the paper's size (studies/<study>/run.sh).
+function(pebble_add_study name)
+  add_executable(study_${name} ${name}/main.cpp)
+  target_link_libraries(study_${name} PRIVATE pebble::pebble)
+  target_include_directories(study_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/${name}
+                             ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/examples)
+  pebble_strict_warnings(study_${name})
+endfunction()
+
+pebble_add_study(favier_deposition)
+if(PEBBLE_BUILD_TESTS)
+  add_test(NAME study_favier_deposition_small
+           COMMAND study_favier_deposition --scale 0.5 --seeds 1 --check
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/out/favier_deposition)
+  set_tests_properties(study_favier_deposition_small PROPERTIES LABELS studies)
+endif()
