@@ -4,6 +4,7 @@
     plot.py <results.csv> <png directory>
 """
 import csv
+import re
 import statistics
 import sys
 from collections import defaultdict
@@ -48,6 +49,24 @@ def scatter_panel(ax, runs, column, ylabel):
     ax.set_xticks(range(len(SETS)), SETS)
     ax.set_ylabel(ylabel)
     ax.grid(alpha=0.3)
+
+
+def side_view(ax, svg, title):
+    """Draws the circles of a run's side_view.svg (x-z, far elements first)."""
+    text = svg.read_text()
+    height = float(re.search(r'height="([0-9.]+)"', text).group(1))
+    for cx, cy, r, fill in re.findall(
+            r'<circle cx="([-0-9.e]+)" cy="([-0-9.e]+)" r="([0-9.e]+)" fill="rgb\(([0-9,]+)\)"',
+            text):
+        colour = tuple(int(c) / 255 for c in fill.split(","))
+        ax.add_patch(plt.Circle((float(cx), height - float(cy)), float(r), facecolor=colour,
+                                edgecolor="black", lw=0.2))
+    ax.set_xlim(0, 600)
+    ax.set_ylim(0, height)
+    ax.set_aspect("equal")
+    ax.set_xticks([])
+    ax.set_yticks([])
+    ax.set_title(title, fontsize=9)
 
 
 def main():
@@ -95,6 +114,16 @@ def main():
     ax.set_title("one core; whole run including the fall", fontsize=10)
     fig.tight_layout()
     fig.savefig(out / "cost.png", dpi=110)
+
+    runs_dir = Path(sys.argv[1]).parent
+    views = [(name, runs_dir / name / "axisymmetric-exact-seed1" / "side_view.svg") for name in SETS]
+    views = [(name, v) for name, v in views if v.exists()]
+    if views:
+        fig, axes = plt.subplots(1, len(views), figsize=(3.2 * len(views), 6))
+        for ax, (name, v) in zip(axes if len(views) > 1 else [axes], views):
+            side_view(ax, v, f"{name}: seed 1, axisymmetric, exact union")
+        fig.tight_layout()
+        fig.savefig(out / "side_views.png", dpi=110)
 
 
 if __name__ == "__main__":
