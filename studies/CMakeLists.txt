@@ -16,3 +16,12 @@ if(PEBBLE_BUILD_TESTS)
                    --out ${CMAKE_CURRENT_BINARY_DIR}/out/favier_deposition)
   set_tests_properties(study_favier_deposition_small PROPERTIES LABELS studies)
 endif()
+
+pebble_add_study(oedometer)
+if(PEBBLE_BUILD_TESTS)
+  add_test(NAME study_oedometer_small
+           COMMAND study_oedometer --diameter 0.002 --height 0.001 --cycles 2 --period 0.02
+                   --control both --check
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/out/oedometer)
+  set_tests_properties(study_oedometer_small PROPERTIES LABELS studies)
+endif()

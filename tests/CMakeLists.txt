@@ -140,3 +140,8 @@ pebble_add_test(test_clump_fill SOURCES insert/clump_fill.cpp LABELS insert)
 pebble_add_test(test_packing SOURCES insert/packing.cpp LABELS insert)
 pebble_add_test(test_stream_and_lattice SOURCES insert/stream_and_lattice.cpp LABELS insert)
 pebble_add_test(test_measurements SOURCES observe/measurements.cpp LABELS observe)
+
+# The seed studies' analyses, on synthetic histories with known answers.
+pebble_add_test(test_oedometer_cycles SOURCES studies/oedometer_cycles.cpp LABELS studies)
+target_include_directories(test_oedometer_cycles PRIVATE ${PROJECT_SOURCE_DIR}/studies/oedometer
+                                                         ${PROJECT_SOURCE_DIR}/studies)

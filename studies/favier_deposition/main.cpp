@@ -25,6 +25,7 @@
 #include <pebble/shape/generate/profile.hpp>
 #include <pebble/shape/summed_spheres.hpp>
 
+#include <algorithm>
 #include <bed_measures.hpp>
 #include <chrono>
 #include <cmath>
@@ -37,6 +38,7 @@
 #include <numbers>
 #include <optional>
 #include <results.hpp>
+#include <shared/choices.hpp>
 #include <shared/csv_rows.hpp>
 #include <string>
 #include <vector>
@@ -257,14 +259,6 @@ void write_shapes(const std::vector<particle_set>& sets, const std::filesystem::
                    rows);
 }
 
-std::vector<std::string> choices(const std::string& given, std::vector<std::string> all) {
-  if (given == "all" || given == "both") return all;
-  for (const auto& a : all)
-    if (a == given) return {a};
-  std::fprintf(stderr, "unknown choice '%s'\n", given.c_str());
-  std::exit(2);
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -300,12 +294,14 @@ int main(int argc, char** argv) {
   std::vector<study::run_result> runs;
   bool all_plausible = true;
   for (const auto& set : sets) {
-    if (set_choice != "all" && set_choice != set.name) continue;
+    const auto chosen = study::choices("--set", set_choice, {"pair", "cylinder", "taper"});
+    if (std::find(chosen.begin(), chosen.end(), set.name) == chosen.end()) continue;
     // Seeds outermost, so that the variants' runs interleave and their costs compare on a
     // shared machine.
     for (int seed = first_seed; seed < first_seed + seeds; ++seed)
-      for (const auto& bodies : choices(bodies_choice, {"axisymmetric", "general"}))
-        for (const auto& mass : choices(mass_choice, {"exact", "favier"})) {
+      for (const auto& bodies :
+           study::choices("--bodies", bodies_choice, {"axisymmetric", "general"}))
+        for (const auto& mass : study::choices("--mass", mass_choice, {"exact", "favier"})) {
           examples::checkpointing c = opt.checkpoints();
           c.directory /= set.name + "/" + bodies + "-" + mass + "-seed" + std::to_string(seed);
           std::filesystem::create_directories(c.directory);

@@ -1,0 +1,22 @@
+#pragma once
+// A study's option that picks one of its variants or all of them ("all" or "both"); anything
+// else ends the program with exit code 2, naming the option, the value and the choices.
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+namespace study {
+
+inline std::vector<std::string> choices(const char* option, const std::string& given,
+                                        std::vector<std::string> all) {
+  if (given == "all" || given == "both") return all;
+  for (const auto& a : all)
+    if (a == given) return {a};
+  std::string allowed;
+  for (const auto& a : all) allowed += a + ", ";
+  std::fprintf(stderr, "%s %s: allowed %sall\n", option, given.c_str(), allowed.c_str());
+  std::exit(2);
+}
+
+}  // namespace study
