@@ -7,15 +7,7 @@
 # it continues with --resume.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-bash scripts/install_deps.sh
-if ! /usr/bin/python3 -c "import matplotlib" 2>/dev/null; then
-  sudo_cmd=""
-  [ "$(id -u)" -eq 0 ] || sudo_cmd="sudo"
-  $sudo_cmd apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq python3-matplotlib >/dev/null
-fi
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DPEBBLE_BUILD_STUDIES=ON >/dev/null
-cmake --build build -j "$(nproc)" --target study_favier_deposition
+bash studies/shared/prepare.sh study_favier_deposition
 out=out/studies/favier_deposition
 ./build/studies/study_favier_deposition --seeds 5 --out "$out" "$@"
 /usr/bin/python3 studies/favier_deposition/plot.py "$out/results.csv" docs/studies/favier_deposition

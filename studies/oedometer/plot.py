@@ -24,6 +24,23 @@ def rows(path):
         return list(csv.DictReader(f))
 
 
+def label(ax, xlabel, ylabel, title):
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.set_title(title)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+
+
+def per_seed(ax, by_cycle, value, style, colour, label):
+    """The mean of value(row) over the seeds of each cycle, with their standard deviation."""
+    ks = sorted(by_cycle)
+    values = [[value(r) for r in by_cycle[k]] for k in ks]
+    ax.errorbar(ks, [statistics.mean(v) for v in values],
+                yerr=[statistics.stdev(v) if len(v) > 1 else 0 for v in values], fmt=style,
+                color=colour, capsize=3, label=label)
+
+
 def main():
     out_dir, png = Path(sys.argv[1]), Path(sys.argv[2])
     png.mkdir(parents=True, exist_ok=True)
@@ -41,11 +58,7 @@ def main():
             ax.plot([float(r["void_ratio_under_stamp"]) for r in data],
                     [float(r["relative_pressure"]) for r in data], color=COLOURS[grains],
                     lw=0.8, label=f"{NAMES[grains]}, {runs[0].parent.name.split('-')[-1]}")
-        ax.set_xlabel("void ratio under the stamp e")
-        ax.set_ylabel("p = P / E'")
-        ax.set_title(f"{control} control")
-        ax.grid(alpha=0.3)
-        ax.legend(fontsize=8)
+        label(ax, "void ratio under the stamp e", "p = P / E'", f"{control} control")
     fig.tight_layout()
     fig.savefig(png / "pressure_void_ratio.png", dpi=110)
 
@@ -59,25 +72,14 @@ def main():
                     by_cycle[int(r["cycle"])].append(r)
             if not by_cycle:
                 continue
-            ks = sorted(by_cycle)
             for column, style in (("loading_modulus_pa", "o-"), ("unloading_modulus_pa", "s--")):
-                values = [[float(r[column]) / E_SCALED for r in by_cycle[k]] for k in ks]
-                axes[row][0].errorbar(
-                    ks, [statistics.mean(v) for v in values],
-                    yerr=[statistics.stdev(v) if len(v) > 1 else 0 for v in values], fmt=style,
-                    color=COLOURS[grains], capsize=3,
-                    label=f"{NAMES[grains]}, {column.split('_')[0]}")
-            e = [[float(r["contact_void_ratio"]) for r in by_cycle[k]] for k in ks]
-            axes[row][1].errorbar(ks, [statistics.mean(v) for v in e],
-                                  yerr=[statistics.stdev(v) if len(v) > 1 else 0 for v in e],
-                                  fmt="o-", color=COLOURS[grains], capsize=3, label=NAMES[grains])
-        axes[row][0].set_ylabel("constrained modulus M / E'")
-        axes[row][1].set_ylabel("void ratio where the stamp meets the bed")
-        for ax in axes[row]:
-            ax.set_xlabel("cycle")
-            ax.set_title(f"{control} control")
-            ax.grid(alpha=0.3)
-            ax.legend(fontsize=8)
+                per_seed(axes[row][0], by_cycle, lambda r, c=column: float(r[c]) / E_SCALED,
+                         style, COLOURS[grains], f"{NAMES[grains]}, {column.split('_')[0]}")
+            per_seed(axes[row][1], by_cycle, lambda r: float(r["contact_void_ratio"]), "o-",
+                     COLOURS[grains], NAMES[grains])
+        label(axes[row][0], "cycle", "constrained modulus M / E'", f"{control} control")
+        label(axes[row][1], "cycle", "void ratio where the stamp meets the bed",
+              f"{control} control")
     fig.tight_layout()
     fig.savefig(png / "modulus_and_densification.png", dpi=110)
 

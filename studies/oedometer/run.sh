@@ -9,15 +9,7 @@
 # Writes out/studies/oedometer/ and docs/studies/oedometer/*.png.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-bash scripts/install_deps.sh
-if ! /usr/bin/python3 -c "import matplotlib" 2>/dev/null; then
-  sudo_cmd=""
-  [ "$(id -u)" -eq 0 ] || sudo_cmd="sudo"
-  $sudo_cmd apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq python3-matplotlib >/dev/null
-fi
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DPEBBLE_BUILD_STUDIES=ON >/dev/null
-cmake --build build -j "$(nproc)" --target study_oedometer
+bash studies/shared/prepare.sh study_oedometer
 out=out/studies/oedometer
 ./build/studies/study_oedometer --control both --seeds 3 --threads 2 --out "$out" "$@"
 /usr/bin/python3 studies/oedometer/plot.py "$out" docs/studies/oedometer

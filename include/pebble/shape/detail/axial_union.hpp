@@ -8,6 +8,7 @@
 //   V = int pi rho^2 dz,  I_a = int pi/2 rho^4 dz,  I_t = int (pi/4 rho^4 + pi rho^2 (z - zc)^2) dz
 // (per unit density) with no discretisation error.
 #include <pebble/shape/element.hpp>
+#include <pebble/shape/summed_spheres.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -105,22 +106,18 @@ inline std::optional<axial_mass> exact_axial_union(const std::vector<axial_eleme
   return out;
 }
 
-/// Favier et al. (1999): the elements' own volumes and inertias summed, overlaps counted twice.
+/// Favier et al. (1999): the elements' own volumes and inertias summed, overlaps counted twice
+/// (shape/summed_spheres.hpp, with the elements on the z axis).
 inline axial_mass summed_axial_spheres(const std::vector<axial_element>& elements) {
+  std::vector<element> on_axis;
+  on_axis.reserve(elements.size());
+  for (const auto& e : elements) on_axis.push_back({{0, 0, e.offset}, e.radius});
+  const mass_properties m = summed_spheres(on_axis);
   axial_mass out;
-  double first_moment = 0;
-  for (const auto& e : elements) {
-    const double v = 4.0 / 3.0 * std::numbers::pi * e.radius * e.radius * e.radius;
-    out.volume += v;
-    first_moment += v * e.offset;
-  }
-  out.centroid = first_moment / out.volume;
-  for (const auto& e : elements) {
-    const double v = 4.0 / 3.0 * std::numbers::pi * e.radius * e.radius * e.radius;
-    const double own = 0.4 * v * e.radius * e.radius;
-    out.axial_inertia += own;
-    out.transverse_inertia += own + v * (e.offset - out.centroid) * (e.offset - out.centroid);
-  }
+  out.volume = m.volume;
+  out.centroid = m.centroid.z();
+  out.axial_inertia = m.inertia(2, 2);
+  out.transverse_inertia = m.inertia(0, 0);
   return out;
 }
 
