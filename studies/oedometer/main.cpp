@@ -12,13 +12,15 @@
 //                   [--servo-pressure Pa] [--threads N] [--check] [--out dir]
 //                   [--checkpoint-minutes M] [--resume]
 // Writes <out>/<grains>-<control>-seed<K>/ (compression.csv, cell.pvd, result.csv),
-// <out>/results.csv and <out>/cycles.csv. Each run has three phases, pour (then the grains
-// above H are struck off), seat and load, checkpointed as common/checkpointed_run.hpp says;
+// <out>/results.csv, <out>/cycles.csv and <out>/grains.csv (the twelve shapes). Each run has three
+// phases, pour (then the grains above H are struck off), seat and load, checkpointed as
+// common/checkpointed_run.hpp says;
 // --resume keeps the finished runs and continues the interrupted one. The servo's pressure
 // amplitude is the first cycle's peak of the displacement run of the same grains and seed,
 // unless --servo-pressure gives it.
 #include <pebble/clumps.hpp>
 #include <pebble/pebble.hpp>
+#include <pebble/shape/generate/equal_spheres.hpp>
 
 #include <chrono>
 #include <cmath>
@@ -265,6 +267,21 @@ study::oedometer_result run_cell(const std::string& grains, const std::string& c
   return r;
 }
 
+/// The twelve multi-sphere grains: elements, aspect ratio (as the paper measures it, d_max /
+/// d_min), sphericity.
+void write_grain_shapes(const std::filesystem::path& file) {
+  std::vector<std::string> rows;
+  for (const auto& g : study::twelve_grains()) {
+    const auto va = shape::generate::measure_union(g.elements());
+    char row[160];
+    std::snprintf(row, sizeof row, "%s,%zu,%.4f,%.4f", g.type_name().c_str(), g.elements().size(),
+                  shape::generate::aspect_ratio(g),
+                  shape::generate::sphericity(va.volume, va.area));
+    rows.push_back(row);
+  }
+  study::write_csv(file, "grain,elements,aspect_ratio,sphericity", rows);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -296,6 +313,7 @@ int main(int argc, char** argv) {
   }
   std::printf("pebble study: spheres against multi-spheres under cyclic oedometric compression\n");
   std::filesystem::create_directories(opt.out);
+  write_grain_shapes(opt.out / "grains.csv");
   std::vector<study::oedometer_result> runs;
   bool plausible = true;
   for (int seed = first_seed; seed < first_seed + seeds; ++seed)

@@ -36,6 +36,7 @@ def per_seed(ax, by_cycle, value, style, colour, label):
     """The mean of value(row) over the seeds of each cycle, with their standard deviation."""
     ks = sorted(by_cycle)
     values = [[value(r) for r in by_cycle[k]] for k in ks]
+    ax.set_xticks(ks)
     ax.errorbar(ks, [statistics.mean(v) for v in values],
                 yerr=[statistics.stdev(v) if len(v) > 1 else 0 for v in values], fmt=style,
                 color=colour, capsize=3, label=label)
