@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <map>
+#include <support/approx.hpp>
 #include <support/bundle.hpp>
 #include <support/errors.hpp>
 #include <support/scenes.hpp>
@@ -74,7 +75,7 @@ TEST_CASE("removing a particle leaves the others' numbers, states and contact hi
   }
   // Rolling without slip: a = 5/7 g sin(theta) along the incline after the first contact.
   CHECK(kept->velocity({0}).x() ==
-        doctest::Approx(5.0 / 7 * g * std::sin(theta) * 0.05).epsilon(2e-3));
+        pebble::test::relative(5.0 / 7 * g * std::sin(theta) * 0.05, 2e-3));
   // A new particle gets a new number, never a removed one's.
   CHECK(kept->add(shape::sphere{r}, m.glass, {0.3, 0.3, r}) == particle_id{3});
 }
@@ -143,7 +144,7 @@ TEST_CASE("a sink below a plane takes exactly the particles that fell through it
   sim.run(T, drain);
   CHECK(expected == 10);  // h < 49.05 mm
   CHECK(drain.removed().count == expected);
-  CHECK(drain.removed().mass == doctest::Approx(expected_mass).epsilon(1e-12));
+  CHECK(drain.removed().mass == pebble::test::relative(expected_mass, 1e-12));
   CHECK(sim.size() == 20 - expected);
   for (const particle_id p : sim.particles()) CHECK(sim.position(p).z() >= 0);
   CHECK(test::contains(test::message_of([] {
@@ -187,10 +188,10 @@ TEST_CASE("at(t, action) opens a gate at t; the sphere then falls freely") {
   });
   sim.run(0.05, open);  // settles on the gate, which opens at the last observer call
   CHECK(open.done());
-  CHECK(opened_at == doctest::Approx(0.05).epsilon(1e-12));
+  CHECK(opened_at == pebble::test::relative(0.05, 1e-12));
   const double z0 = sim.position(p).z(), v0 = sim.velocity(p).z();
   CHECK(std::abs(v0) < 1e-3);  // at rest on the gate
   sim.run(0.05, open);         // already done: not called again
   const double t = 0.05;
-  CHECK(sim.position(p).z() == doctest::Approx(z0 + v0 * t - 0.5 * g * t * t).epsilon(1e-9));
+  CHECK(sim.position(p).z() == pebble::test::relative(z0 + v0 * t - 0.5 * g * t * t, 1e-9));
 }

@@ -16,6 +16,7 @@
 #include <limits>
 #include <locale>
 #include <sstream>
+#include <support/approx.hpp>
 #include <support/bundle.hpp>
 #include <support/errors.hpp>
 #include <support/packed_box.hpp>
@@ -189,7 +190,7 @@ TEST_CASE("bodies placed deep into each other draw a warning with the speed they
   const double speed =
       std::sqrt(2 * 8.0 / 15.0 * e_star * std::sqrt(r_star) * std::pow(d, 2.5) / (mass / 2));
   const auto at = warnings[0].find("at about ") + 9;
-  CHECK(std::stod(warnings[0].substr(at)) == doctest::Approx(speed).epsilon(0.02));
+  CHECK(std::stod(warnings[0].substr(at)) == pebble::test::relative(speed, 0.02));
   sim.step();
   CHECK(warnings.size() == 1);  // once per scene change
 }

@@ -6,6 +6,7 @@
 
 #include <limits>
 #include <string>
+#include <support/approx.hpp>
 #include <support/errors.hpp>
 #include <support/scenes.hpp>
 
@@ -173,9 +174,8 @@ TEST_CASE("particles: radius, state, material and walls are checked") {
     deep.overlap_limit(1.0);
     deep.add_wall(wall::plane{{0, 0, 0}, {0, 0, 1}}, m.steel);
     CHECK_NOTHROW(deep.add(shape::sphere{0.01}, m.glass, vec3(0.1, 0, 0.001)));
-    CHECK(contains(
-        message_of([&] { deep.add(shape::sphere{0.01}, m.glass, vec3(0, 0, -0.002)); }),
-        "by 0.012 m, more than the overlap limit 1 times its radius 0.01"));
+    CHECK(contains(message_of([&] { deep.add(shape::sphere{0.01}, m.glass, vec3(0, 0, -0.002)); }),
+                   "by 0.012 m, more than the overlap limit 1 times its radius 0.01"));
   }
   CHECK(contains(message_of([&] {
                    sim.add_wall(wall::plane{{0, 0, 0.5}, {0, 0, 1}}, m.steel);

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <filesystem>
 #include <numbers>
+#include <support/approx.hpp>
 #include <support/bundle.hpp>
 #include <support/errors.hpp>
 #include <support/gaps.hpp>
@@ -37,18 +38,17 @@ TEST_CASE("a scaled clump has the mass properties of its scaled elements") {
   const shape::clump big = c.scaled(s, "pair-big");
   CHECK(big.type_name() == "pair-big");
   CHECK(c.scaled(s).type_name() == "pair");
-  CHECK(big.volume() == doctest::Approx(c.volume() * s * s * s).epsilon(1e-14));
+  CHECK(big.volume() == pebble::test::relative(c.volume() * s * s * s, 1e-14));
   for (int k = 0; k < 3; ++k)
     CHECK(big.principal_inertia()[k] ==
-          doctest::Approx(c.principal_inertia()[k] * std::pow(s, 5)).epsilon(1e-14));
+          pebble::test::relative(c.principal_inertia()[k] * std::pow(s, 5), 1e-14));
   // Independent: integrate the scaled element list afresh (tolerance 1e-5 of the integration).
   std::vector<shape::element> scaled_elements;
   for (const auto& e : c.input_elements()) scaled_elements.push_back({s * e.centre, s * e.radius});
   const shape::clump fresh("fresh", scaled_elements);
-  CHECK(big.volume() == doctest::Approx(fresh.volume()).epsilon(2e-5));
+  CHECK(big.volume() == pebble::test::relative(fresh.volume(), 2e-5));
   for (int k = 0; k < 3; ++k)
-    CHECK(big.principal_inertia()[k] ==
-          doctest::Approx(fresh.principal_inertia()[k]).epsilon(5e-5));
+    CHECK(big.principal_inertia()[k] == pebble::test::relative(fresh.principal_inertia()[k], 5e-5));
   CHECK((big.centroid() - fresh.centroid()).norm() < 1e-5 * 1.2e-3 * s);
   for (std::size_t k = 0; k < 2; ++k)
     CHECK((big.elements()[k].centre - fresh.elements()[k].centre).norm() < 1e-9);
@@ -56,27 +56,25 @@ TEST_CASE("a scaled clump has the mass properties of its scaled elements") {
   // Bounding radius about the centroid: the larger of |c_k - centroid| + r_k.
   const double xc = c.centroid().x();
   CHECK(c.bounding_radius() ==
-        doctest::Approx(std::max(xc + 1e-3, 1.2e-3 - xc + 0.6e-3)).epsilon(1e-12));
-  CHECK(big.bounding_radius() == doctest::Approx(s * c.bounding_radius()).epsilon(1e-14));
+        pebble::test::relative(std::max(xc + 1e-3, 1.2e-3 - xc + 0.6e-3), 1e-12));
+  CHECK(big.bounding_radius() == pebble::test::relative(s * c.bounding_radius(), 1e-14));
   CHECK(test::contains(test::message_of([&] { (void)c.scaled(0); }),
                        "clump 'pair' scaled: factor = 0 is outside the allowed range (0, inf)"));
 
   // Axisymmetric: two equal spheres of radius a with centres 2d apart; the exact union's
   // centroid is midway, so the bounding radius is d + a.
   const shape::axisymmetric_clump rod("rod", {{0, 1e-3}, {1.5e-3, 1e-3}});
-  CHECK(rod.bounding_radius() == doctest::Approx(0.75e-3 + 1e-3).epsilon(1e-12));
+  CHECK(rod.bounding_radius() == pebble::test::relative(0.75e-3 + 1e-3, 1e-12));
   const auto rod3 = rod.scaled(3);
-  CHECK(rod3.volume() == doctest::Approx(27 * rod.volume()).epsilon(1e-14));
-  CHECK(rod3.axial_inertia() == doctest::Approx(243 * rod.axial_inertia()).epsilon(1e-14));
-  CHECK(rod3.transverse_inertia() ==
-        doctest::Approx(243 * rod.transverse_inertia()).epsilon(1e-14));
+  CHECK(rod3.volume() == pebble::test::relative(27 * rod.volume(), 1e-14));
+  CHECK(rod3.axial_inertia() == pebble::test::relative(243 * rod.axial_inertia(), 1e-14));
+  CHECK(rod3.transverse_inertia() == pebble::test::relative(243 * rod.transverse_inertia(), 1e-14));
   const shape::axisymmetric_clump rod_fresh("rod", {{0, 3e-3}, {4.5e-3, 3e-3}});
-  CHECK(rod3.volume() == doctest::Approx(rod_fresh.volume()).epsilon(1e-12));
-  CHECK(rod3.transverse_inertia() ==
-        doctest::Approx(rod_fresh.transverse_inertia()).epsilon(1e-12));
+  CHECK(rod3.volume() == pebble::test::relative(rod_fresh.volume(), 1e-12));
+  CHECK(rod3.transverse_inertia() == pebble::test::relative(rod_fresh.transverse_inertia(), 1e-12));
   for (std::size_t k = 0; k < 2; ++k)
     CHECK(rod3.elements()[k].offset ==
-          doctest::Approx(rod_fresh.elements()[k].offset).epsilon(1e-12));
+          pebble::test::relative(rod_fresh.elements()[k].offset, 1e-12));
 }
 
 TEST_CASE("general clumps fill a box at random orientations, sized by equivalent diameter") {
@@ -106,7 +104,7 @@ TEST_CASE("general clumps fill a box at random orientations, sized by equivalent
     const vec3 a = sim.orientation(p) * vec3::UnitX();
     order += a * a.transpose() / 400.0;
   }
-  CHECK(report.volume == doctest::Approx(volume).epsilon(1e-12));
+  CHECK(report.volume == pebble::test::relative(volume, 1e-12));
   CHECK(smallest >= 0.8 * d_template * (1 - 1e-12));
   CHECK(largest <= 1.5 * d_template * (1 + 1e-12));
   CHECK(largest > 1.4 * d_template);  // the range is used
@@ -125,13 +123,13 @@ TEST_CASE("axisymmetric clumps fill a cylinder; a given orientation is kept; bou
                                                              insert::clump_diameter::bounding, up};
   // Centres 1 mm either side of the centroid, radius 1 mm: the template's bounding diameter is
   // 4 mm, so the copies are the template itself.
-  CHECK(sizes.template_diameter() == doctest::Approx(4e-3).epsilon(1e-12));
+  CHECK(sizes.template_diameter() == pebble::test::relative(4e-3, 1e-12));
   const auto report = insert::fill(sim, can, sizes, m.glass, fill_target::count(60), random);
   REQUIRE(report.complete);
   CHECK(test::smallest_element_gap(sim) >= 0);
   for (const particle_id p : sim.particles()) {
     CHECK(sim.orientation(p) == up);
-    CHECK(sim.mass(p) == doctest::Approx(rod.mass(2500)).epsilon(1e-14));
+    CHECK(sim.mass(p) == pebble::test::relative(rod.mass(2500), 1e-14));
   }
   const auto& x = sim.bodies().element_positions();
   const auto& r = sim.bodies().element_radii();
@@ -161,10 +159,9 @@ TEST_CASE("the VTK frames of clumps carry each element's body type, axis and ori
   for (std::uint32_t e = 0; e < 10; ++e) {
     const std::uint32_t body = b.body_of(e);
     const vec3 expected = b.orientation[body] * vec3::UnitX();
-    for (int k = 0; k < 3; ++k)
-      CHECK(axis[3 * e + k] == doctest::Approx(expected[k]).epsilon(1e-9));
+    for (int k = 0; k < 3; ++k) CHECK(axis[3 * e + k] == pebble::test::relative(expected[k], 1e-9));
     CHECK(type[e] == b.classes[b.body_class[body]].type);
-    CHECK(q[4 * e] == doctest::Approx(b.orientation[body].w()).epsilon(1e-9));
+    CHECK(q[4 * e] == pebble::test::relative(b.orientation[body].w(), 1e-9));
   }
   CHECK(b.types.size() == 5);  // every scaled copy its own type
 }

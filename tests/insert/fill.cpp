@@ -8,6 +8,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <support/approx.hpp>
 #include <support/bundle.hpp>
 #include <support/errors.hpp>
 #include <support/gaps.hpp>
@@ -44,7 +45,7 @@ TEST_CASE("a box filled to a count: every sphere inside, none overlapping anothe
     CHECK(box.holds(sim.position(p), sim.radius(p)));
     mass += sim.mass(p);
   }
-  CHECK(report.mass == doctest::Approx(mass).epsilon(1e-12));
+  CHECK(report.mass == pebble::test::relative(mass, 1e-12));
 }
 
 TEST_CASE("filled to a mass and to a packing fraction; walls keep the spheres in the vessel") {

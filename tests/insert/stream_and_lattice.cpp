@@ -13,6 +13,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <support/approx.hpp>
 #include <support/bundle.hpp>
 #include <support/errors.hpp>
 #include <support/gaps.hpp>
@@ -80,7 +81,7 @@ TEST_CASE("lattice fills: fcc and simple cubic densities, no overlaps, inside th
     CHECK(report.complete);
     CHECK(report.placed == sim.size());
     CHECK(packing_in(sim, core).fraction() ==
-          doctest::Approx(std::numbers::pi / (3 * std::sqrt(2.0))).epsilon(0.02));
+          pebble::test::relative(std::numbers::pi / (3 * std::sqrt(2.0)), 0.02));
     for (const particle_id p : sim.particles()) CHECK(box.holds(sim.position(p), sim.radius(p)));
   }
   {
@@ -89,7 +90,7 @@ TEST_CASE("lattice fills: fcc and simple cubic densities, no overlaps, inside th
     insert::lattice_fill(sim, box, size_distribution::single(d), m.glass, random,
                          {.kind = insert::lattice_kind::simple_cubic, .gap = 1e-9});
     CHECK(sim.size() == 20 * 20 * 20);
-    CHECK(packing_in(sim, box).fraction() == doctest::Approx(std::numbers::pi / 6).epsilon(1e-6));
+    CHECK(packing_in(sim, box).fraction() == pebble::test::relative(std::numbers::pi / 6, 1e-6));
   }
   {  // A size range: sites spaced for the largest, so no two touch; a limit stops the fill.
     simulation<test::bundle<>> sim(m.mats);

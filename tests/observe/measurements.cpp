@@ -22,6 +22,7 @@
 #include <filesystem>
 #include <numbers>
 #include <sstream>
+#include <support/approx.hpp>
 #include <support/bundle.hpp>
 #include <support/csv_read.hpp>
 #include <support/errors.hpp>
@@ -55,8 +56,8 @@ TEST_CASE("the angle of a surface built at 30 degrees, along two directions, wit
   };
   const repose_angle x = along(vec3::UnitX(), vec3::UnitY());
   const repose_angle y = along(vec3::UnitY(), vec3::UnitX());
-  CHECK(x.degrees == doctest::Approx(30).epsilon(1e-9));
-  CHECK(y.degrees == doctest::Approx(30).epsilon(1e-9));
+  CHECK(x.degrees == pebble::test::relative(30, 1e-9));
+  CHECK(y.degrees == pebble::test::relative(30, 1e-9));
   CHECK(x.slope < 0);  // the surface falls along +x on this side of the apex
   CHECK(x.uncertainty < 1e-6);
   CHECK(x.bins == 11);
@@ -66,7 +67,7 @@ TEST_CASE("the angle of a surface built at 30 degrees, along two directions, wit
       surface_profile<insert::box_region>{
           {{-1, -0.002, -1}, {1, 0.002, 1}}, vec3::UnitX(), vec3::UnitZ(), -0.029, -0.007, 0.002});
   CHECK(back.slope > 0);
-  CHECK(back.degrees == doctest::Approx(30).epsilon(1e-9));
+  CHECK(back.degrees == pebble::test::relative(30, 1e-9));
 
   // Roughness: every other column raised by 0.5 mm; the fit's standard error is then the
   // closed form for alternating residuals +-h/2 over n points: sigma_b = (h/2) sqrt(n / (n - 2)
@@ -87,8 +88,8 @@ TEST_CASE("the angle of a surface built at 30 degrees, along two directions, wit
   // The alternation is not orthogonal to the line exactly; the residuals are h/2 to a part in
   // 20, so the error estimate holds to 10 %.
   const double sigma_b = 0.5 * h * std::sqrt(20.0 / 18.0 / spread);
-  CHECK(noisy.uncertainty == doctest::Approx(sigma_b / (1 + slope * slope) / degree).epsilon(0.1));
-  CHECK(noisy.degrees == doctest::Approx(30).epsilon(0.02));
+  CHECK(noisy.uncertainty == pebble::test::relative(sigma_b / (1 + slope * slope) / degree, 0.1));
+  CHECK(noisy.degrees == pebble::test::relative(30, 0.02));
   CHECK(test::contains(
       test::message_of([&] {
         surface_angle(rough,
@@ -117,14 +118,14 @@ TEST_CASE("residence times of particles crossing a region at known speeds") {
   auto sampled = every(1e-3, std::ref(zone));
   sim.run(0.3, sampled);
   // Inside for 0.1 s and 0.05 s; sampled every 1 ms, each crossing is known to two samples.
-  CHECK(zone.time_in(slow) == doctest::Approx(0.1).epsilon(0.02));
-  CHECK(zone.time_in(fast) == doctest::Approx(0.05).epsilon(0.04));
+  CHECK(zone.time_in(slow) == pebble::test::relative(0.1, 0.02));
+  CHECK(zone.time_in(fast) == pebble::test::relative(0.05, 0.04));
   CHECK(zone.time_in(never) == 0);
   CHECK(zone.visits(slow) == 1);
   CHECK(zone.visits(never) == 0);
   const auto s = zone.summary();
   CHECK(s.particles == 3);
-  CHECK(s.mean == doctest::Approx(0.05).epsilon(0.03));
+  CHECK(s.mean == pebble::test::relative(0.05, 0.03));
   CHECK(s.coefficient_of_variation() > 0.7);
 }
 
@@ -147,7 +148,7 @@ TEST_CASE("sampling grids: counts, mean and spread of components, histograms, fr
   CHECK(a.velocity_deviation.x() == doctest::Approx(1));
   CHECK(a.histogram == std::vector<double>{0, 0.5, 0, 0.5});
   const double v = 4.0 / 3.0 * std::numbers::pi * r * r * r;
-  CHECK(a.solid_fraction == doctest::Approx(2 * v / 1e-6).epsilon(1e-12));
+  CHECK(a.solid_fraction == pebble::test::relative(2 * v / 1e-6, 1e-12));
   CHECK(b.particles == 1);
   CHECK(b.mean_velocity == vec3::Zero());
   CHECK(a.coordination == 0);
@@ -179,8 +180,8 @@ TEST_CASE("sampling grids: counts, mean and spread of components, histograms, fr
   const std::size_t cell = *spin.layout().cell_of(at + vec3(0, 0, 0.005));
   CHECK(cell == 1);  // ring 1 of 2, sector 0 of 4 (1 rad < pi / 2), layer 0
   const cell_statistics c = spin.statistics(cell);
-  CHECK(c.mean_velocity.x() == doctest::Approx(0.5).epsilon(1e-12));
-  CHECK(c.mean_velocity.y() == doctest::Approx(1.0).epsilon(1e-12));
+  CHECK(c.mean_velocity.x() == pebble::test::relative(0.5, 1e-12));
+  CHECK(c.mean_velocity.y() == pebble::test::relative(1.0, 1e-12));
   CHECK(std::abs(c.mean_velocity.z()) < 1e-12);
   CHECK(spin.layout().volume(1) == doctest::Approx(std::numbers::pi * (1e-4 - 0.25e-4) / 4 * 0.01));
   CHECK(test::contains(test::message_of([] {
@@ -207,16 +208,16 @@ TEST_CASE("a column at rest: contact forces m g, 2 m g, ...; contacts and partic
   std::vector<double> forces;
   sim.for_each_contact([&](const contact_view& c) {
     forces.push_back(c.normal_force);
-    CHECK(std::abs(c.normal.z()) == doctest::Approx(1).epsilon(1e-9));
+    CHECK(std::abs(c.normal.z()) == pebble::test::relative(1, 1e-9));
     CHECK(c.tangential_force.norm() < 1e-6 * weight);
   });
   std::sort(forces.begin(), forces.end());
   REQUIRE(forces.size() == 4);
   for (int k = 0; k < 4; ++k)
-    CHECK(forces[static_cast<std::size_t>(k)] == doctest::Approx((k + 1) * weight).epsilon(1e-4));
+    CHECK(forces[static_cast<std::size_t>(k)] == pebble::test::relative((k + 1) * weight, 1e-4));
   const force_distribution dist = normal_force_distribution(sim, 4, 2.0);
   CHECK(dist.contacts == 4);
-  CHECK(dist.mean == doctest::Approx(2.5 * weight).epsilon(1e-4));
+  CHECK(dist.mean == pebble::test::relative(2.5 * weight, 1e-4));
   // f / <f> = 0.4, 0.8, 1.2, 1.6 in bins of 0.5: one contact in each, density 0.25 / 0.5.
   REQUIRE(dist.density.size() == 4);
   for (std::size_t k = 0; k < 4; ++k) CHECK(dist.density[k] == doctest::Approx(0.5));
@@ -234,7 +235,7 @@ TEST_CASE("a column at rest: contact forces m g, 2 m g, ...; contacts and partic
   const auto p = test::read_csv(dir / "particles_000000.csv");
   REQUIRE(p.rows.size() == 4);
   CHECK(p.column("radius")[2] == doctest::Approx(r));
-  CHECK(p.column("z")[3] == doctest::Approx(sim.position({3}).z()).epsilon(1e-11));
+  CHECK(p.column("z")[3] == pebble::test::relative(sim.position({3}).z(), 1e-11));
 
   std::ostringstream out;
   progress_line progress(0.4, &out, 1e-9);

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <policy/rolling_spring.hpp>
+#include <support/approx.hpp>
 #include <support/bundle.hpp>
 
 using namespace pebble;
@@ -42,5 +43,5 @@ TEST_CASE("a rolling model with its own stiffness and history, added without cor
         largest_error, std::abs(sim.angular_velocity({0}).x() - w0 * std::cos(omega * sim.time())));
   }
   CHECK(largest_error < 2e-3 * w0);
-  CHECK(sim.angular_velocity({0}).x() == doctest::Approx(w0).epsilon(2e-3));  // a whole period
+  CHECK(sim.angular_velocity({0}).x() == pebble::test::relative(w0, 2e-3));  // a whole period
 }

@@ -123,7 +123,7 @@ TEST_CASE("clump loads are summed onto the body about its centre of mass") {
   sim.time_step(0.2 * sim.rayleigh_time_step());
   while (sim.time() < 0.3) sim.step();
   const double weight = sim.mass({0}) * 9.81;
-  CHECK(sim.force({0}).z() == doctest::Approx(weight).epsilon(1e-4));
+  CHECK(sim.force({0}).z() == pebble::test::relative(weight, 1e-4));
   CHECK(sim.torque({0}).norm() < 1e-6 * weight * 0.01);
   CHECK(sim.angular_velocity({0}).norm() < 1e-4);
   // Every element rests on the floor.

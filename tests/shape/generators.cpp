@@ -8,6 +8,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <support/approx.hpp>
 #include <support/errors.hpp>
 
 namespace {
@@ -82,31 +83,32 @@ TEST_CASE("Santos et al.'s Shapes 1 to 4 fit the 10 mm sphere; 2 and 3 match Tab
     CHECK(c.bounding_radius() <= 5 * mm * (1 + 1e-6));  // the centroid is integrated
     // Measured again, independently of the fit, at a tighter tolerance.
     const auto m = gen::measure_union(c.input_elements(), 1e-6);
-    CHECK(gen::sphericity(m.volume, m.area) == doctest::Approx(psi[k - 1]).epsilon(0.006));
+    CHECK(gen::sphericity(m.volume, m.area) == pebble::test::relative(psi[k - 1], 0.006));
     if (k == 4) continue;  // see below
-    CHECK(m.volume / mm3 == doctest::Approx(volume[k - 1]).epsilon(1e-4));
-    CHECK(m.area / mm2 == doctest::Approx(area[k - 1]).epsilon(1e-4));
+    CHECK(m.volume / mm3 == pebble::test::relative(volume[k - 1], 1e-4));
+    CHECK(m.area / mm2 == pebble::test::relative(area[k - 1], 1e-4));
   }
   // Shape 4 keeps Table 2's sphericity (V, A = 260.42, 243.96) and touches the 10 mm sphere;
   // three spheres inside it cannot also have the table's volume (docs/physics/clumps.md).
   const clump fourth = gen::santos_particle(4);
   const auto m4 = gen::measure_union(fourth.input_elements(), 1e-6);
   CHECK(gen::sphericity(m4.volume, m4.area) ==
-        doctest::Approx(gen::sphericity(260.42 * mm3, 243.96 * mm2)).epsilon(1e-5));
-  CHECK(fourth.bounding_radius() == doctest::Approx(5 * mm).epsilon(1e-6));
+        pebble::test::relative(gen::sphericity(260.42 * mm3, 243.96 * mm2), 1e-5));
+  CHECK(fourth.bounding_radius() == pebble::test::relative(5 * mm, 1e-6));
   CHECK(m4.volume < 260.42 * mm3);
-  // Shape 2 is two 6 mm spheres 3 mm apart.
+  // Shape 2 is two 6 mm spheres 3 mm apart: the fit to V and A, tabulated to 0.01 mm^3 and
+  // 0.01 mm^2, finds the radius to 1e-4 and the distance to 2e-4 (3.0005 mm).
   const clump second = gen::santos_particle(2);
-  CHECK(second.elements()[0].radius == doctest::Approx(0.003).epsilon(1e-4));
+  CHECK(second.elements()[0].radius == pebble::test::relative(0.003, 1e-4));
   CHECK((second.elements()[0].centre - second.elements()[1].centre).norm() ==
-        doctest::Approx(0.003).epsilon(1e-4));
+        pebble::test::relative(0.003, 2e-4));
   CHECK(message_of([] { (void)gen::santos_particle(5); }) ==
         "santos_particle: k = 5 is outside the allowed range [1, 4]");
   // Two equal spheres: the lens and cap formulas against the integrator.
   const double r = 1, s = 1.2, lens = M_PI * (4 * r + s) * (2 * r - s) * (2 * r - s) / 12;
   const auto two = gen::measure_union(gen::arranged(gen::arrangement::pair, r, s));
-  CHECK(two.volume == doctest::Approx(2 * 4.0 / 3 * M_PI - lens).epsilon(1e-6));
-  CHECK(two.area == doctest::Approx(2 * 4 * M_PI - 2 * 2 * M_PI * r * (r - s / 2)).epsilon(1e-6));
+  CHECK(two.volume == pebble::test::relative(2 * 4.0 / 3 * M_PI - lens, 1e-6));
+  CHECK(two.area == pebble::test::relative(2 * 4 * M_PI - 2 * 2 * M_PI * r * (r - s / 2), 1e-6));
 }
 
 TEST_CASE("sand-like clumps of 6 to 8 spheres reach their aspect ratio") {
@@ -118,8 +120,8 @@ TEST_CASE("sand-like clumps of 6 to 8 spheres reach their aspect ratio") {
       const clump c =
           gen::sand_grain("grain", n, aspect, volume, static_cast<unsigned>(n * 100 + aspect * 10));
       CHECK(c.elements().size() == static_cast<std::size_t>(n));
-      CHECK(gen::aspect_ratio(c) == doctest::Approx(aspect).epsilon(0.02));
-      CHECK(c.volume() == doctest::Approx(volume).epsilon(2e-3));
+      CHECK(gen::aspect_ratio(c) == pebble::test::relative(aspect, 0.02));
+      CHECK(c.volume() == pebble::test::relative(volume, 2e-3));
     }
   }
   CHECK(message_of([] {
@@ -133,16 +135,15 @@ TEST_CASE("clump files round-trip and report malformed lines") {
   const clump tri = gen::santos_particle(3);
   io::write_clump(dir / "tri.txt", tri);
   const clump again = io::read_clump(dir / "tri.txt", "tri again");
-  CHECK(again.volume() == doctest::Approx(tri.volume()).epsilon(1e-4));
+  CHECK(again.volume() == pebble::test::relative(tri.volume(), 1e-4));
   for (int k = 0; k < 3; ++k)
-    CHECK(again.principal_inertia()[k] ==
-          doctest::Approx(tri.principal_inertia()[k]).epsilon(1e-4));
+    CHECK(again.principal_inertia()[k] == pebble::test::relative(tri.principal_inertia()[k], 1e-4));
   // World coordinates of a placed particle describe the same body.
   const Eigen::Quaterniond q(Eigen::AngleAxisd(1.1, vec3(1, -2, 0.5).normalized()));
   io::write_clump(dir / "placed.txt", tri, vec3(0.1, 0.2, 0.3), q);
   const clump placed = io::read_clump(dir / "placed.txt", "placed");
   CHECK((placed.centroid() - vec3(0.1, 0.2, 0.3)).norm() < 1e-8);
-  CHECK(placed.volume() == doctest::Approx(tri.volume()).epsilon(1e-4));
+  CHECK(placed.volume() == pebble::test::relative(tri.volume(), 1e-4));
 
   const auto bad = [&](const std::string& text) {
     std::ofstream(dir / "bad.txt") << text;

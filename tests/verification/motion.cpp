@@ -4,6 +4,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <support/approx.hpp>
 #include <support/bundle.hpp>
 #include <support/reference.hpp>
 
@@ -51,13 +52,11 @@ TEST_CASE("bouncing ball: apex heights (h - r) e^(2k) + r") {
   sim.add(shape::sphere{r}, glass, {0, 0, h0});
   sim.add_wall(wall::plane{{0, 0, 0}, {0, 0, 1}}, rigid);
   sim.gravity({0, 0, -g});
-  // The achieved restitution of this Hertz law is independent of the impact speed; the
-  // reference integrates the impact at the first bounce's speed.
+  // The default damping rule achieves the requested restitution at any impact speed
+  // (normal_impact.cpp), so each rebound keeps e^2 of the fall height. 200 steps per contact.
   const double mass = density * 4.0 / 3.0 * M_PI * r * r * r, e_star = 7e10 / (1 - 0.0625);
   const double v1 = std::sqrt(2 * g * (h0 - r));
   const double t_c = undamped_hertz_impact(e_star, r, mass, v1).contact_time;
-  const double achieved =
-      test::reference_impact(test::hertz_normal_law(e_star, r, mass, e), mass, v1, t_c).restitution;
   sim.time_step(t_c / 200);
   double apex = 0;
   bool rising = false;
@@ -72,7 +71,7 @@ TEST_CASE("bouncing ball: apex heights (h - r) e^(2k) + r") {
       CAPTURE(k);
       // 0.2 %: gravity acts during the 20 us contacts, and the rebound starts at the overlap
       // where the force vanishes, not at zero overlap.
-      CHECK(apex == doctest::Approx((h0 - r) * std::pow(achieved, 2 * k) + r).epsilon(0.002));
+      CHECK(apex == pebble::test::relative((h0 - r) * std::pow(e, 2 * k) + r, 0.002));
       rising = false;
       apex = 0;
       ++k;

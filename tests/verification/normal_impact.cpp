@@ -6,6 +6,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <support/approx.hpp>
 #include <support/bundle.hpp>
 #include <support/impact.hpp>
 #include <support/reference.hpp>
@@ -43,10 +44,10 @@ TEST_CASE("undamped Hertz impact: peak overlap, peak force and contact time (Joh
                                         : undamped_hertz_impact(e_star_pair, r / 2, mass / 2, v);
       const test::measured_impact got = impact<test::bundle<contact::hertz_mindlin>>(
           {}, m, on_wall, v, expected.contact_time, 2000);
-      CHECK(got.max_overlap == doctest::Approx(expected.max_overlap).epsilon(0.005));
-      CHECK(got.max_force == doctest::Approx(expected.max_force).epsilon(0.005));
-      CHECK(got.contact_time == doctest::Approx(expected.contact_time).epsilon(0.005));
-      CHECK(got.restitution == doctest::Approx(1.0).epsilon(1e-4));
+      CHECK(got.max_overlap == pebble::test::relative(expected.max_overlap, 0.005));
+      CHECK(got.max_force == pebble::test::relative(expected.max_force, 0.005));
+      CHECK(got.contact_time == pebble::test::relative(expected.contact_time, 0.005));
+      CHECK(got.restitution == pebble::test::relative(1.0, 1e-4));
     }
   }
 }
@@ -68,7 +69,7 @@ TEST_CASE_TEMPLATE("EDEM's damping formula: the restitution matches the clamp-aw
       const auto got = impact<test::bundle<contact::hertz_mindlin, rolling::none, Integrator>>(
           {.damping = edem}, m, true, v, guess, 4000);
       CHECK(std::abs(got.restitution - ref.restitution) <= 1e-3);
-      if (k == 10) CHECK(ref.restitution == doctest::Approx(1.0).epsilon(1e-9));
+      if (k == 10) CHECK(ref.restitution == pebble::test::relative(1.0, 1e-9));
       if (k < 10) CHECK(ref.restitution > e);  // the clamp only ever raises it
     }
     SUBCASE("Hookean") {
@@ -103,16 +104,16 @@ TEST_CASE("the clamped linear impact integrated once per pair agrees with its cl
   for (double zeta : {0.01, 0.1, 0.3, 0.6, 0.8, 0.95, 1.5, 4.0, 12.0}) {
     CAPTURE(zeta);
     CHECK(contact::clamped_restitution(contact::linear_form, 2 * zeta) ==
-          doctest::Approx(closed_form(zeta)).epsilon(1e-8));
+          pebble::test::relative(closed_form(zeta), 1e-8));
   }
   // The inversion returns the damping that gives back the requested value.
   for (double e : {0.001, 0.05, 0.5, 0.97}) {
     CAPTURE(e);
     const double linear = contact::damping_for_restitution(contact::linear_form, e);
-    CHECK(closed_form(linear / 2) == doctest::Approx(e).epsilon(1e-8));
+    CHECK(closed_form(linear / 2) == pebble::test::relative(e, 1e-8));
     const double hertz = contact::damping_for_restitution(contact::hertz_form, e);
     CHECK(contact::clamped_restitution(contact::hertz_form, hertz) ==
-          doctest::Approx(e).epsilon(1e-9));
+          pebble::test::relative(e, 1e-9));
   }
 }
 

@@ -6,6 +6,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <support/approx.hpp>
 #include <support/bundle.hpp>
 #include <support/impact.hpp>
 
@@ -44,13 +45,13 @@ TEST_CASE_TEMPLATE("oblique impact in gross sliding: rebound spin and tangential
                                                                contact_time / 4000);
   const double normal_impulse = mass * (1 + achieved) * vn;
   // The normal rebound is e vn; the tangential change is mu times the normal impulse.
-  CHECK(v.z() == doctest::Approx(achieved * vn).epsilon(1e-3));
-  CHECK(v.x() == doctest::Approx(vt - mu * normal_impulse / mass).epsilon(0.01));
+  CHECK(v.z() == pebble::test::relative(achieved * vn, 1e-3));
+  CHECK(v.x() == pebble::test::relative(vt - mu * normal_impulse / mass, 0.01));
   // Spin: mu J_n R / I = 5/2 mu (1 + e) vn / R, about +y for motion along +x.
-  CHECK(w.y() == doctest::Approx(2.5 * mu * (1 + achieved) * vn / r).epsilon(0.01));
+  CHECK(w.y() == pebble::test::relative(2.5 * mu * (1 + achieved) * vn / r, 0.01));
   CHECK(std::abs(w.x()) + std::abs(w.z()) <= 1e-9 * std::abs(w.y()));
   // Tangential restitution of the contact point: 1 - 7/2 mu (1 + e) vn / vt.
   const double contact_point_after = v.x() - r * w.y();
   CHECK(contact_point_after / vt ==
-        doctest::Approx(1 - 3.5 * mu * (1 + achieved) * vn / vt).epsilon(0.01));
+        pebble::test::relative(1 - 3.5 * mu * (1 + achieved) * vn / vt, 0.01));
 }

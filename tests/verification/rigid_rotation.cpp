@@ -6,6 +6,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <support/approx.hpp>
 #include <support/bundle.hpp>
 #include <support/free_top.hpp>
 #include <support/top_run.hpp>
@@ -99,7 +100,7 @@ TEST_CASE("symmetric top: the axis precesses about L at |L| / I_t") {
   const double coarse = precession_error<integrate::rotation::direction_cosines>(5, 200);
   const double fine = precession_error<integrate::rotation::direction_cosines>(5, 400);
   CHECK(coarse > 1e-4);
-  CHECK(coarse / fine == doctest::Approx(2).epsilon(0.1));
+  CHECK(coarse / fine == pebble::test::relative(2, 0.1));
 }
 
 namespace {

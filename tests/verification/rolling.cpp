@@ -12,6 +12,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <support/approx.hpp>
 #include <support/bundle.hpp>
 #include <tuple>
 
@@ -76,8 +77,8 @@ void check_stopping(double mu_r, bool as_length = false) {
     }
   }
   REQUIRE(stop_time > 0);
-  CHECK(sim.position({0}).x() - x0 == doctest::Approx(7 * v0 * v0 / (10 * mu_r * g)).epsilon(0.01));
-  CHECK(stop_time == doctest::Approx(7 * v0 / (5 * mu_r * g)).epsilon(0.01));
+  CHECK(sim.position({0}).x() - x0 == pebble::test::relative(7 * v0 * v0 / (10 * mu_r * g), 0.01));
+  CHECK(stop_time == pebble::test::relative(7 * v0 / (5 * mu_r * g), 0.01));
 }
 
 }  // namespace
@@ -157,7 +158,7 @@ TEST_CASE("viscous rolling: the speed decays as exp(-5/7 mu_r g t)") {
     while (sim.time() < t) sim.step();
     CAPTURE(t);
     CHECK(sim.velocity({0}).x() ==
-          doctest::Approx(v0 * std::exp(-5.0 / 7.0 * mu_r * g * sim.time())).epsilon(0.01));
+          pebble::test::relative(v0 * std::exp(-5.0 / 7.0 * mu_r * g * sim.time()), 0.01));
   }
 }
 
@@ -188,14 +189,14 @@ TEST_CASE(
     const auto [finer_creep, finer, t1] = speed_on_slope(theta, 0.1);
     const double bound = 2 * 2.5 * g * std::sin(theta) * sim.time_step();
     CHECK(creep < 1.5 * bound);
-    CHECK(finer_creep / creep == doctest::Approx(0.5).epsilon(0.1));
+    CHECK(finer_creep / creep == pebble::test::relative(0.5, 0.1));
   }
   {
     // Rolls: constant acceleration a, s(t) = a t^2 / 2 from rest (the settling takes < 1 ms).
     const double theta = std::atan(2 * mu_r);
     const auto [speed, sim, t0] = speed_on_slope(theta, 0.2);
     const double a = 5.0 / 7.0 * g * (std::sin(theta) - mu_r * std::cos(theta));
-    CHECK(speed == doctest::Approx(0.5 * a * (sim.time() + t0)).epsilon(0.01));
+    CHECK(speed == pebble::test::relative(0.5 * a * (sim.time() + t0), 0.01));
   }
 }
 

@@ -12,6 +12,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <support/approx.hpp>
 #include <support/bundle.hpp>
 
 namespace {
@@ -91,15 +92,14 @@ TEST_CASE_TEMPLATE("an elastic sticking contact converges at the integrator's or
     const double energy_order = std::log2(coarse.energy_error / fine.energy_error);
     CAPTURE(coarse.velocity_error);
     CAPTURE(coarse.energy_error);
-    CHECK(order == doctest::Approx(2).epsilon(0.05));        // 2 +- 0.1
-    CHECK(energy_order == doctest::Approx(2).epsilon(0.1));  // 2 +- 0.2
+    CHECK(order == pebble::test::relative(2, 0.05));        // 2 +- 0.1
+    CHECK(energy_order == pebble::test::relative(2, 0.1));  // 2 +- 0.2
     CHECK(coarse.energy_error < 0.01);  // was 13 % with springs advanced by the predicted velocity
   }
   SUBCASE("symplectic_euler: order 1") {
     const outcome coarse = run<Contact, integrate::symplectic_euler>(100);
     const outcome fine = run<Contact, integrate::symplectic_euler>(200);
-    CHECK(std::log2(coarse.velocity_error / fine.velocity_error) ==
-          doctest::Approx(1).epsilon(0.1));
+    CHECK(std::log2(coarse.velocity_error / fine.velocity_error) == pebble::test::relative(1, 0.1));
   }
 }
 
@@ -109,7 +109,7 @@ TEST_CASE("Hertz-Mindlin without its tangential dashpot sticks elastically at an
   const outcome elastic = run<contact::hertz_mindlin, integrate::velocity_verlet>(200);
   const outcome undamped = run<contact::hertz_mindlin, integrate::velocity_verlet>(200, 0.5, false);
   const outcome damped = run<contact::hertz_mindlin, integrate::velocity_verlet>(200, 0.5, true);
-  CHECK(undamped.velocity_error == doctest::Approx(elastic.velocity_error).epsilon(1e-6));
+  CHECK(undamped.velocity_error == pebble::test::relative(elastic.velocity_error, 1e-6));
   CHECK(undamped.energy_error < 0.01);
   CHECK(damped.velocity_error > 100 * elastic.velocity_error);
 }

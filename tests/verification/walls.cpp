@@ -6,6 +6,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <support/approx.hpp>
 #include <support/bundle.hpp>
 #include <support/scenes.hpp>
 
@@ -44,15 +45,15 @@ TEST_CASE("a sphere squeezed between a static and a moving plane carries the Her
   const double hertz = 4.0 / 3.0 * e_star * std::sqrt(r) * std::pow(0.5 * approach, 1.5);
   REQUIRE(approach > 3e-5);
   CHECK(sim.wall(ceiling).point.z() == doctest::Approx(2 * r + gap - speed * sim.time()));
-  CHECK(sim.wall_force(ceiling).z() == doctest::Approx(hertz).epsilon(0.01));
-  CHECK(sim.wall_force(floor).z() == doctest::Approx(-hertz).epsilon(0.01));
+  CHECK(sim.wall_force(ceiling).z() == pebble::test::relative(hertz, 0.01));
+  CHECK(sim.wall_force(floor).z() == pebble::test::relative(-hertz, 0.01));
   CHECK(std::abs(sim.position({0}).z() - 0.5 * (2 * r + gap - speed * sim.time())) <
         1e-3 * approach);
 
   // The ledger books the ceiling's work as wall work and still balances the kinetic energy.
   const energy_ledger& l = sim.ledger();
   const observables o = observe(sim);
-  CHECK(l.wall_work == doctest::Approx(wall_work).epsilon(0.01));
+  CHECK(l.wall_work == pebble::test::relative(wall_work, 0.01));
   CHECK(std::abs(o.kinetic_translational + o.kinetic_rotational -
                  sim.ledger_initial_kinetic_energy() - l.total_work()) <= 1e-12 * l.wall_work);
 
@@ -61,7 +62,7 @@ TEST_CASE("a sphere squeezed between a static and a moving plane carries the Her
   const double held = sim.wall(ceiling).point.z();
   for (int k = 0; k < 2000; ++k) sim.step();
   CHECK(sim.wall(ceiling).point.z() == held);
-  CHECK(sim.wall_force(ceiling).z() == doctest::Approx(hertz).epsilon(0.02));
+  CHECK(sim.wall_force(ceiling).z() == pebble::test::relative(hertz, 0.02));
 }
 
 TEST_CASE("time-step helpers: Rayleigh time and Hertz contact time of the scene") {
