@@ -1,10 +1,10 @@
 // The oedometer study's cycle analysis (studies/oedometer/cycles.hpp) on a synthetic history
 // with known answers: a bed that densifies by a set amount each cycle and answers the stamp
 // with a set constrained modulus, loading and unloading on different slopes.
-#include <cycles.hpp>
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <cycles.hpp>
 #include <numbers>
 #include <support/approx.hpp>
 #include <vector>
@@ -27,8 +27,8 @@ TEST_CASE("cycle analysis: contact heights, void ratios, peaks and the two tange
       const double phase = (k + 0.5) / 2000.0;
       const double height = seated - u_max * std::sin(std::numbers::pi * phase);
       const double eps = std::max(0.0, (bed - height) / bed);
-      const double p = phase <= 0.5 ? m_load * eps
-                                    : std::max(0.0, p_peak - m_unload * (eps_peak - eps));
+      const double p =
+          phase <= 0.5 ? m_load * eps : std::max(0.0, p_peak - m_unload * (eps_peak - eps));
       samples.push_back({t, height, p});
     }
   }
