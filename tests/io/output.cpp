@@ -8,6 +8,7 @@
 #include <regex>
 #include <sstream>
 #include <string>
+#include <support/approx.hpp>
 #include <support/scenes.hpp>
 #include <support/vtk_read.hpp>
 #include <vector>
@@ -82,7 +83,7 @@ TEST_CASE("vtk_writer writes one .vtp per frame and a .pvd collection ParaView c
   char comma;
   std::istringstream(rows.back()) >> t >> comma >> kinetic;
   CHECK(t == doctest::Approx(sim.time()));
-  CHECK(kinetic == doctest::Approx(o.kinetic_translational).epsilon(1e-9));
+  CHECK(kinetic == pebble::test::relative(o.kinetic_translational, 1e-9));
   std::filesystem::remove_all(dir);
 }
 
@@ -95,12 +96,12 @@ TEST_CASE("observables: momenta and energies of a known state") {
   sim.update_loads();
   const observables o = observe(sim);
   const double mass = sim.mass({0}), inertia = sim.moment_of_inertia({0});
-  CHECK(mass == doctest::Approx(2500 * 4.0 / 3.0 * M_PI * 1.25e-7));
-  CHECK(inertia == doctest::Approx(0.4 * mass * 2.5e-5));
-  CHECK(o.kinetic_translational == doctest::Approx(0.5 * mass * 4 + 0.5 * mass * 1));
-  CHECK(o.kinetic_rotational == doctest::Approx(0.5 * inertia * 9));
+  CHECK(mass == pebble::test::relative(2500 * 4.0 / 3.0 * M_PI * 1.25e-7, 1e-9));
+  CHECK(inertia == pebble::test::relative(0.4 * mass * 2.5e-5, 1e-9));
+  CHECK(o.kinetic_translational == pebble::test::relative(0.5 * mass * 4 + 0.5 * mass * 1, 1e-9));
+  CHECK(o.kinetic_rotational == pebble::test::relative(0.5 * inertia * 9, 1e-9));
   CHECK((o.linear_momentum - vec3(-mass, 2 * mass, 0)).norm() < 1e-15);
   // L = x0 cross m v0 + x1 cross m v1 + I w0 = (0, 0, 2m) + (0, 0, m) + (0, 0, 3 I).
-  CHECK(o.angular_momentum.z() == doctest::Approx(3 * mass + 3 * inertia));
+  CHECK(o.angular_momentum.z() == pebble::test::relative(3 * mass + 3 * inertia, 1e-9));
   CHECK(o.particle_contacts == 0);
 }

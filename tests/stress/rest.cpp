@@ -9,6 +9,7 @@
 #include <cmath>
 #include <random>
 #include <stress/crystal.hpp>
+#include <support/approx.hpp>
 #include <support/bundle.hpp>
 
 namespace {
@@ -65,7 +66,8 @@ simulation<Config> rods_side_by_side(double restitution, double friction, bool s
 template <class Simulation>
 double mechanical_energy(const Simulation& sim) {
   double potential = 0;
-  for (std::uint32_t b = 0; b < sim.size(); ++b) potential += sim.mass({b}) * g * sim.position({b}).z();
+  for (std::uint32_t b = 0; b < sim.size(); ++b)
+    potential += sim.mass({b}) * g * sim.position({b}).z();
   return test::total_energy(sim) + potential;
 }
 
@@ -110,10 +112,9 @@ TEST_CASE_TEMPLATE("clumps with all 20 elements in contact at once", Shape,
             " element-wall contacts; top rod level to ", tilt, " m, spin ", spin, " rad/s");
     CHECK(o.particle_contacts == 40);
     CHECK(o.wall_contacts == 80);
-    CHECK(-sim.wall_force(wall_id<wall::plane>{0}).z() ==
-          doctest::Approx(3 * weight).epsilon(1e-6));
+    CHECK(-sim.wall_force(wall_id<wall::plane>{0}).z() == pebble::test::relative(3 * weight, 1e-6));
     CHECK(sim.wall_force(wall_id<wall::plane>{1}).y() ==
-          doctest::Approx(-weight / (2 * std::sqrt(3.0))).epsilon(1e-3));
+          pebble::test::relative(-weight / (2 * std::sqrt(3.0)), 1e-3));
     CHECK(tilt < 1e-9);
     CHECK(spin < 1e-6);
   }
