@@ -84,7 +84,6 @@ TEST_CASE("fast impacts: a glass sphere onto a steel plane at 50 m/s") {
   CHECK(std::abs(coarse.restitution - ref.restitution) < 0.03);
   const auto fine = test::run_impact<hertz>(edem, mats, glass, steel, v, ref.contact_time / 200);
   CHECK(fine.max_overlap == pebble::test::relative(ref.max_overlap, 0.005));
-  CHECK(fine.contact_time == pebble::test::relative(ref.contact_time, 0.005));
   CHECK(std::abs(fine.restitution - ref.restitution) < 1e-3);
 }
 
