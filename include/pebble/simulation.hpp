@@ -460,6 +460,20 @@ class simulation {
     drive_of(id, "set_wall_servo").hold(s);
     state_changed();
   }
+  /// Changes the force a servo-held wall holds [N], >= 0, keeping its gain, speed limit and
+  /// state: a stress path (cyclic or ramped loading), set between steps, e.g. from an
+  /// observer. Unlike set_wall_servo it restarts nothing, so calling it every step costs
+  /// nothing. Throws invalid_parameter for a negative or non-finite force, or a wall that no
+  /// servo holds.
+  template <class Kind>
+  void set_wall_servo_target(wall_id<Kind> id, double force) {
+    const std::string where = detail::concat("set_wall_servo_target: ", Kind::name, " #", id.index);
+    detail::require_non_negative(where + ": force", force);
+    wall::servo* held = drive_of(id, "set_wall_servo_target").servo();
+    if (!held)
+      throw invalid_parameter(where + ": no servo holds this wall; call set_wall_servo first");
+    held->target_force = force;
+  }
   /// The velocity of a wall's surface at x [m/s]: its whole-wall motion and its own (a spin, a
   /// conveyor), as its contacts see it in the next evaluation.
   template <class Kind>

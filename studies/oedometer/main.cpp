@@ -200,19 +200,19 @@ study::oedometer_result run_cell(const std::string& grains, const std::string& c
   // error of 5 % of the peak drives the stamp at the displacement drive's peak speed,
   // pi U_max / T (wall/servo.hpp bounds it; the run's tracking error is reported).
   const double peak_speed = std::numbers::pi * plan.amplitude / plan.period;
-  const auto servo_at = [&](double t) {
+  const auto target_at = [&](double t) {
     const double into = t - start;
     const double rise = into < cycles * plan.period
                             ? std::abs(std::sin(std::numbers::pi * into / plan.period))
                             : 0.0;
-    return wall::servo{
-        .target_force = found.seat_force + (servo_pressure * area - found.seat_force) * rise,
-        .gain = peak_speed / (0.05 * servo_pressure * area),
-        .max_speed = 4 * peak_speed};
+    return found.seat_force + (servo_pressure * area - found.seat_force) * rise;
   };
-  if (control == "servo") sim.set_wall_servo(stamp, servo_at(sim.time()));
+  if (control == "servo")
+    sim.set_wall_servo(stamp, {.target_force = target_at(sim.time()),
+                               .gain = peak_speed / (0.05 * servo_pressure * area),
+                               .max_speed = 4 * peak_speed});
   auto target = every(sim.time_step(), [&](cell& s) {
-    if (control == "servo") s.set_wall_servo(stamp, servo_at(s.time()));
+    if (control == "servo") s.set_wall_servo_target(stamp, target_at(s.time()));
   });
   auto record = every(2.5e-4, [&](const cell& s) {
     found.samples.push_back({s.time(), s.wall(stamp).centre.z(), s.wall_force(stamp).z() / area});
@@ -252,7 +252,7 @@ study::oedometer_result run_cell(const std::string& grains, const std::string& c
   if (control == "servo") {
     double sum = 0;
     for (const auto& sample : found.samples)
-      sum += std::pow(sample.pressure * area - servo_at(sample.time).target_force, 2);
+      sum += std::pow(sample.pressure * area - target_at(sample.time), 2);
     r.servo_error =
         std::sqrt(sum / static_cast<double>(found.samples.size())) / (servo_pressure * area);
   }

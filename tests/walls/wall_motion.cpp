@@ -281,6 +281,32 @@ TEST_CASE("a servo wall holds its target force; gains beyond the stability limit
   CHECK(run(0.5 / (k * dt)).first > 0.2 * target);
 }
 
+TEST_CASE("a servo's target changed between steps is held, without restarting the wall") {
+  // The plate of the test above, settled at 1 N, then asked for 2 N: the floor's overlap
+  // follows to F / k. A wall no servo holds, or a negative force, is refused.
+  const double k = 1e4, r = 0.005, dt = 2e-5;
+  const test::glass_and_wall m({.restitution = 0.3}, {.restitution = 0.3, .friction = 0.3});
+  const double mass = 2500 * 4.0 / 3.0 * pi * r * r * r, omega0 = std::sqrt(2 * k / mass);
+  simulation<servo_config> sim(m.mats, contact::hookean{.normal_stiffness = k});
+  const auto floor = sim.add_wall(wall::plane{}, m.rigid);
+  const auto plate = sim.add_wall(wall::plane{{0, 0, 2 * r + 1e-4}, {0, 0, -1}}, m.rigid);
+  const particle_id p = sim.add(shape::sphere{r}, m.glass, {0, 0, r});
+  sim.time_step(dt);
+  sim.set_wall_servo(
+      plate,
+      {.direction = {0, 0, -1}, .target_force = 1, .gain = 0.1 * omega0 / k, .max_speed = 0.05});
+  for (int s = 0; s < 20000; ++s) sim.step();
+  CHECK(r - sim.position(p).z() == relative(1 / k, 1e-4));
+  for (int s = 0; s < 20000; ++s) {
+    sim.set_wall_servo_target(plate, 2);  // every step, as a stress path sets it
+    sim.step();
+  }
+  CHECK(std::abs(sim.wall_force(plate).z() - 2) < 1e-6);
+  CHECK(r - sim.position(p).z() == relative(2 / k, 1e-4));
+  CHECK_THROWS_AS(sim.set_wall_servo_target(floor, 1), invalid_parameter);
+  CHECK_THROWS_AS(sim.set_wall_servo_target(plate, -1), invalid_parameter);
+}
+
 TEST_CASE("a removed wall touches nothing and its id is refused; the others keep theirs") {
   const test::glass_and_wall m;
   simulation<moving_config> sim(m.mats);

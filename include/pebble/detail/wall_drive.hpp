@@ -40,6 +40,8 @@ class wall_drive {
     constant_ = v;
     restart();
   }
+  /// The held servo, or null when the wall follows a motion or a velocity.
+  wall::servo* servo() noexcept { return servo_ ? &*servo_ : nullptr; }
   /// Whether the wall already translates at v and nothing else (stands still for zero).
   bool translates_at(const vec3& v) const noexcept {
     return !servo_ && !motion_.shift && !motion_.angle && constant_ == v;
