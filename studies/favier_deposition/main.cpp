@@ -27,7 +27,6 @@
 
 #include <algorithm>
 #include <bed_measures.hpp>
-#include <chrono>
 #include <cmath>
 #include <common/checkpointed_run.hpp>
 #include <common/run_options.hpp>
@@ -40,6 +39,7 @@
 #include <results.hpp>
 #include <shared/choices.hpp>
 #include <shared/csv_rows.hpp>
+#include <shared/stepping_clock.hpp>
 #include <string>
 #include <vector>
 
@@ -94,33 +94,6 @@ shape::clump general_shape(const particle_set& set, const std::string& mass) {
   return favier_mass(mass) ? shape::clump(set.name, on_axis, shape::summed_spheres(on_axis))
                            : shape::clump(set.name, on_axis);
 }
-
-/// The time the run spends stepping, summed over the processes of an interrupted run (the
-/// checkpoint carries the sum; a new process starts its own clock).
-class stepping_clock {
- public:
-  template <class Simulation>
-  void operator()(const Simulation& sim) {
-    const auto now = std::chrono::steady_clock::now();
-    if (last_ && sim.steps() > last_step_) {
-      seconds_ += std::chrono::duration<double>(now - *last_).count();
-      steps_ += static_cast<double>(sim.steps() - last_step_);
-    }
-    last_ = now;
-    last_step_ = sim.steps();
-  }
-  template <class Archive>
-  void persist(Archive& a) {
-    a(seconds_, steps_);
-  }
-  double seconds() const noexcept { return seconds_; }
-  double steps() const noexcept { return steps_; }
-
- private:
-  double seconds_ = 0, steps_ = 0;
-  std::optional<std::chrono::steady_clock::time_point> last_;
-  std::uint64_t last_step_ = 0;
-};
 
 /// sqrt(2 E_kinetic / M), translation and rotation: the bed's speed scale [m/s].
 template <class Simulation>
@@ -177,7 +150,7 @@ study::run_result deposit(const particle_set& set, const Shape& particle, const 
   sim.time_step(0.2 * sim.rayleigh_time_step());
   sim.skin(0.1 * set.width);
 
-  stepping_clock clock;
+  study::stepping_clock clock;
   auto frames = every(0.05, io::vtk_writer{c.directory / "deposit"});
   auto settling = every(0.01, io::series_writer<scene>{
                                   c.directory / "settling.csv",

@@ -22,7 +22,6 @@
 #include <pebble/pebble.hpp>
 #include <pebble/shape/generate/equal_spheres.hpp>
 
-#include <chrono>
 #include <cmath>
 #include <common/checkpointed_run.hpp>
 #include <common/run_options.hpp>
@@ -36,6 +35,7 @@
 #include <oedometer_results.hpp>
 #include <shared/choices.hpp>
 #include <shared/csv_rows.hpp>
+#include <shared/stepping_clock.hpp>
 #include <string>
 #include <vector>
 
@@ -64,29 +64,18 @@ struct cell_plan {
 
 /// What the phases found, carried by every checkpoint (an observer that does nothing else).
 struct findings {
-  double grain_volume = 0;   ///< of the grains left after the strike-off [m^3]
-  double grains = 0;         ///< their number
-  double seated = 0;         ///< the stamp's height once seated [m]
-  double seat_force = 0;     ///< [N]
-  double loading_start = 0;  ///< [s]
-  double pour_seconds = 0, seat_seconds = 0, load_seconds = 0;  ///< wall-clock
-  std::vector<study::stamp_sample> samples;                     ///< of the loading
+  double grain_volume = 0;                   ///< of the grains left after the strike-off [m^3]
+  double grains = 0;                         ///< their number
+  double seated = 0;                         ///< the stamp's height once seated [m]
+  double seat_force = 0;                     ///< [N]
+  double loading_start = 0;                  ///< [s]
+  std::vector<study::stamp_sample> samples;  ///< of the loading
 
   template <class Simulation>
   void operator()(const Simulation&) const noexcept {}
   template <class Archive>
   void persist(Archive& a) {
-    a(grain_volume, grains, seated, seat_force, loading_start, pour_seconds, seat_seconds,
-      load_seconds, samples);
-  }
-};
-
-/// Wall-clock seconds of a phase added to `total` when the phase returns.
-struct phase_clock {
-  double& total;
-  std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
-  ~phase_clock() {
-    total += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    a(grain_volume, grains, seated, seat_force, loading_start, samples);
   }
 };
 
@@ -142,6 +131,7 @@ study::oedometer_result run_cell(const std::string& grains, const std::string& c
   sim.skin(0.1 * study::clump_sizes().smallest);
 
   findings found;
+  study::stepping_clock clock;  // in every phase's checkpoints: wall time over interruptions
   const std::size_t resumed = examples::resume_phase(c, {"pour", "seat", "load"});
   const auto runs = [&](std::size_t phase) { return resumed == 3 || resumed <= phase; };
   if (runs(0)) {
@@ -151,7 +141,6 @@ study::oedometer_result run_cell(const std::string& grains, const std::string& c
     // reaches the cell's volume and counts e0 = V_cylinder / V_grains - 1 as if the bed's
     // surface were at H. (Striking off every grain reaching above H leaves a gap under H that
     // the cylinder's volume counts as void.)
-    phase_clock clock{found.pour_seconds};
     const auto chunk = static_cast<std::uint64_t>(std::llround(0.01 / sim.time_step()));
     const auto at_rest = [&](const cell& s) {
       if (s.steps() == 0 || s.steps() % chunk != 0) return false;
@@ -160,7 +149,7 @@ study::oedometer_result run_cell(const std::string& grains, const std::string& c
       return observe(s).kinetic_translational <= 0.5 * mass * 1e-6;
     };
     examples::run_phase(
-        sim, c, "pour", resumed == 0, at_rest, [] { return 0.3; }, found);
+        sim, c, "pour", resumed == 0, at_rest, [] { return 0.3; }, found, clock);
     sim.remove_particles(
         [&](const cell& s, particle_id p) { return s.position(p).z() > plan.height; });
     for (const auto p : sim.particles()) found.grain_volume += body_volume(sim, p);
@@ -169,7 +158,6 @@ study::oedometer_result run_cell(const std::string& grains, const std::string& c
   if (runs(1)) {
     // Seating: the stamp comes down at 1 m/s through the empty cloud's height to just above
     // the highest grain, then at 5 mm/s until it carries the grains' weight.
-    phase_clock clock{found.seat_seconds};
     const double top = highest_top(sim), weight = sand_data.density * found.grain_volume * 9.81;
     sim.set_wall_velocity(stamp, {0, 0, -1});
     auto slow_down = every(sim.time_step(), [&](cell& s) {
@@ -181,7 +169,8 @@ study::oedometer_result run_cell(const std::string& grains, const std::string& c
       return s.wall_force(stamp).z() >= weight || s.wall(stamp).centre.z() <= 0;
     };
     examples::run_phase(
-        sim, c, "seat", resumed == 1, carried, [&] { return sim.time() + 1; }, found, slow_down);
+        sim, c, "seat", resumed == 1, carried, [&] { return sim.time() + 1; }, found, clock,
+        slow_down);
     found.seated = sim.wall(stamp).centre.z();
     found.seat_force = sim.wall_force(stamp).z();
     found.loading_start = sim.time();
@@ -229,12 +218,10 @@ study::oedometer_result run_cell(const std::string& grains, const std::string& c
                     return area * s.wall(stamp).centre.z() / found.grain_volume - 1;
                   }}}));
   auto frames = every(0.02, io::vtk_writer{c.directory / "cell"});
-  {
-    phase_clock clock{found.load_seconds};
-    examples::run_phase(
-        sim, c, "load", resumed == 2, [](const cell&) { return false; },
-        [&] { return start + cycles * plan.period; }, found, target, record, compression, frames);
-  }
+  examples::run_phase(
+      sim, c, "load", resumed == 2, [](const cell&) { return false; },
+      [&] { return start + cycles * plan.period; }, found, clock, target, record, compression,
+      frames);
 
   study::oedometer_result r;
   r.grains = grains;
@@ -246,7 +233,7 @@ study::oedometer_result run_cell(const std::string& grains, const std::string& c
   r.seated_void_ratio = area * found.seated / found.grain_volume - 1;
   r.steps = static_cast<double>(sim.steps());
   r.time_step = sim.time_step();
-  r.wall = found.pour_seconds + found.seat_seconds + found.load_seconds;
+  r.wall = clock.seconds();
   r.cycles =
       study::analyse_cycles(found.samples, start, plan.period, cycles, area, found.grain_volume);
   if (control == "servo") {
