@@ -90,6 +90,7 @@ struct box_plan {
   double scale = 1;
   double flow_limit = 6;  ///< simulated time after the gates open, at most [s] (the paper: 6 s)
   unsigned threads = 1;
+  bool plain_rvd = false;  ///< RVD without its bound near rest (docs/physics/rolling.md)
 };
 
 /// What the settle phase found, carried by every checkpoint.
@@ -143,7 +144,8 @@ repose_result run_box(const case_parameters& which, int seed, const box_plan& pl
   box.length *= plan.scale;
   // The restitutions are EDEM inputs: EDEM's damping formula, which achieves 0.55 for 0.5 and
   // 0.36 for 0.25 (docs/physics/contact.md), not pebble's default rule.
-  box_sim sim(mats, contact::hertz_mindlin{.damping = contact::damping_rule::edem_formula});
+  box_sim sim(mats, contact::hertz_mindlin{.damping = contact::damping_rule::edem_formula},
+              rolling::rvd{.bounded = !plan.plain_rvd});
   sim.threads(plan.threads);
   sim.gravity({0, 0, -9.81});
   box.add_walls(sim, pane);

@@ -10,7 +10,7 @@
 //
 //   study_angle_of_repose [--case NAME[,NAME...]|all] [--repetitions N] [--first-seed K]
 //                         [--scale f] [--thickness m] [--plate-height m] [--flow-limit s]
-//                         [--threads N] [--check]
+//                         [--threads N] [--plain-rvd] [--check]
 //                         [--out dir] [--checkpoint-minutes M] [--resume]
 //   study_angle_of_repose --calibrate shape-K[,shape-J...] | --target-angle deg --target-error deg
 //                         [--sliding mu[,mu...]] [--rolling-range low,high] [--evaluations N]
@@ -19,6 +19,7 @@
 // the rolling frictions read as EDEM's coefficients (flow_box_run.hpp). --scale multiplies the
 // box's length and the particle numbers (the outlets and the heights stay); a --thickness other
 // than the box's 40 mm scales the numbers too, so that the bed on the plate keeps its height.
+// --plain-rvd runs RVD without its bound near rest (docs/physics/rolling.md).
 // Writes <out>/<case>-seed<K>/ (energy.csv, box.pvd, result.csv) and <out>/results.csv; a
 // calibration writes its runs to <out>/calibration/runs/ (shared by the targets) and its steps
 // to <out>/calibration/<target>.csv. Each run has two phases, settle and flow, checkpointed as
@@ -209,7 +210,7 @@ int main(int argc, char** argv) {
                 v) { how.evaluations = static_cast<std::size_t>(std::atoi(v.c_str())); }},
        {"--calibration-repetitions",
         [&](const std::string& v) { how.repetitions = std::atoi(v.c_str()); }}},
-      {{"--check", [&] { check = true; }}});
+      {{"--check", [&] { check = true; }}, {"--plain-rvd", [&] { plan.plain_rvd = true; }}});
   const double shortest = 2 * plan.box.outlet + 0.02;  // a plate of at least two diameters
   bool sliding_ok = !how.sliding.empty();
   for (const double mu : how.sliding) sliding_ok = sliding_ok && mu >= 0;

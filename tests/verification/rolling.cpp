@@ -200,14 +200,18 @@ TEST_CASE(
   }
 }
 
-TEST_CASE("constant torque near rest: the bounded form settles, the plain form chatters") {
+namespace {
+
+/// Near rest, a sphere on a plane (where RVD's spin is the sphere's own) spun slightly: the
+/// bounded torque settles it, the plain one keeps it chattering.
+template <class Rolling>
+void check_settling_near_rest() {
   const double mu_r = 0.05;
   const rolling_scene s(mu_r);
   const double mass = density * 4.0 / 3.0 * M_PI * r * r * r, inertia = 0.4 * mass * r * r;
   for (bool bounded : {true, false}) {
     CAPTURE(bounded);
-    auto sim =
-        rolling_sphere<rolling::constant_torque>(s, vec3::UnitZ(), 1e-4, {.bounded = bounded});
+    auto sim = rolling_sphere<Rolling>(s, vec3::UnitZ(), 1e-4, {.bounded = bounded});
     while (sim.time() < 0.05) sim.step();
     double largest_spin = 0;
     for (int k = 0; k < 200; ++k) {
@@ -222,4 +226,38 @@ TEST_CASE("constant torque near rest: the bounded form settles, the plain form c
     else
       CHECK(largest_spin > 0.1 * one_step);
   }
+}
+
+}  // namespace
+
+TEST_CASE("constant torque near rest: the bounded form settles, the plain form chatters") {
+  check_settling_near_rest<rolling::constant_torque>();
+}
+
+TEST_CASE("RVD near rest: the bounded form settles, the plain form chatters") {
+  check_settling_near_rest<rolling::rvd>();
+}
+
+TEST_CASE("RVD between two spheres: the bound is half the torque that stops w_i + w_j in a step") {
+  // Both bodies receive tau, so w_i + w_j changes by tau (1/I_i + 1/I_j) dt per step.
+  rolling::geometry g{};
+  g.normal = vec3::UnitX();
+  g.angular_velocity_i = vec3(0, 2e-3, 0);
+  g.angular_velocity_j = vec3(0, 1e-3, 0);
+  g.normal_force = 2;
+  g.effective_radius = 0.5e-3;
+  g.inverse_inertia_sum = 4e8;
+  g.time_step = 1e-6;
+  const rolling::friction_coefficients c{0.1, 0};
+  rolling::no_history h;
+  // The plain torque, mu_r R* F_n = 1e-4 N m, would change the spin by 4e-2 rad/s in one step,
+  // far more than its 3e-3 rad/s: the bound, 3e-3 / (2 dt 4e8) = 3.75e-6 N m, applies.
+  const rolling::torque plain = rolling::rvd{.bounded = false}.evaluate(g, c, h);
+  CHECK(plain.on_i.y() == doctest::Approx(-1e-4).epsilon(1e-12));
+  const rolling::torque held = rolling::rvd{}.evaluate(g, c, h);
+  CHECK(held.on_i.y() == doctest::Approx(-3.75e-6).epsilon(1e-12));
+  CHECK(held.on_j.y() == held.on_i.y());
+  // Fast enough, the bounded torque is the plain one.
+  g.angular_velocity_i = vec3(0, 1, 0);
+  CHECK(rolling::rvd{}.evaluate(g, c, h).on_i.y() == doctest::Approx(-1e-4).epsilon(1e-12));
 }

@@ -9,8 +9,6 @@
 // docs/physics/rolling.md.
 #include <pebble/rolling/geometry.hpp>
 
-#include <algorithm>
-#include <cmath>
 #include <string_view>
 
 namespace pebble::rolling {
@@ -34,17 +32,8 @@ struct constant_torque {
     const vec3 w_rt = relative_rolling_velocity(g);
     const double speed = w_rt.norm();
     if (speed == 0) return {};
-    const double magnitude = c.lever(g.effective_radius) * g.normal_force;
-    double per_speed;  // |tau| / |w_rt|
-    if (bounded && g.inverse_inertia_sum > 0) {
-      // At most half the torque that would stop w_rt in one step, |w_rt| / (2 dt I_sum): the
-      // full amount sits exactly on the stability limit of the velocity Verlet predictor (a
-      // period-two chatter of the torque). Both terms over |w_rt| from one division.
-      const double step_inertia = g.time_step * g.inverse_inertia_sum;
-      per_speed = std::min(magnitude * step_inertia, 0.5 * speed) / (speed * step_inertia);
-    } else {
-      per_speed = magnitude / speed;
-    }
+    const double per_speed =
+        opposing_torque_per_speed(c.lever(g.effective_radius) * g.normal_force, speed, g, bounded);
     const vec3 on_i = -per_speed * w_rt;
     return {on_i, -on_i};
   }

@@ -3,6 +3,8 @@
 #include <pebble/core/materials.hpp>
 #include <pebble/core/vec3.hpp>
 
+#include <algorithm>
+
 namespace pebble::rolling {
 
 struct geometry {
@@ -11,7 +13,8 @@ struct geometry {
   vec3 angular_velocity_j;     ///< w_j, a wall's own rotation for a wall contact [rad/s]
   double normal_force;         ///< F_n >= 0 after the clamp [N]
   double effective_radius;     ///< R* of the element spheres [m]
-  double inverse_inertia_sum;  ///< 1/I_i + 1/I_j about the rolling axis (0 for a wall) [1/(kg m^2)]
+  double inverse_inertia_sum;  ///< 1/I_i + 1/I_j about the rolling axis (1/I_i for a wall) [1/(kg
+                               ///< m^2)]
   /// w_i and w_j during the last drift, the ones that turned the bodies: a history that
   /// accumulates a rotation advances with these, times history_step [rad/s].
   vec3 drift_angular_velocity_i;
@@ -67,6 +70,19 @@ constexpr bool uses_arm_lengths = requires {
 /// rotation accumulates, times history_step.
 inline vec3 relative_rolling_drift(const geometry& g) noexcept {
   return tangential_part(g.drift_angular_velocity_i - g.drift_angular_velocity_j, g.normal);
+}
+
+/// |tau| / |w| for a torque of magnitude `magnitude` [N m] that opposes a spin w of norm
+/// `speed` > 0 [rad/s], a spin that the torque changes at a rate of |tau| (1/I_i + 1/I_j).
+/// Bounded, it is at most half the torque that would stop w in one step,
+/// |w| / (2 dt (1/I_i + 1/I_j)): the full amount sits exactly on the stability limit of the
+/// velocity Verlet predictor (a period-two chatter of the torque). Both branches over |w| from
+/// one division. docs/physics/rolling.md.
+inline double opposing_torque_per_speed(double magnitude, double speed, const geometry& g,
+                                        bool bounded) noexcept {
+  if (!bounded || g.inverse_inertia_sum <= 0) return magnitude / speed;
+  const double step_inertia = g.time_step * g.inverse_inertia_sum;
+  return std::min(magnitude * step_inertia, 0.5 * speed) / (speed * step_inertia);
 }
 
 /// A model without per-contact state.

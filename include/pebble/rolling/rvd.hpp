@@ -3,7 +3,11 @@
 //   tau_i = tau_j = -mu_r F_n R* u,  u = unit tangential part of (w_i + w_j),  mu_r dimensionless
 //   (or a length eta in place of mu_r R*).
 // For a wall contact u is the unit tangential part of w_i. Both bodies receive the same torque,
-// so it dissipates but does not conserve angular momentum. docs/physics/rolling.md.
+// so it dissipates but does not conserve angular momentum. Its magnitude does not depend on speed,
+// so near rest the plain form reverses the spin every step (chatter), as the plain constant torque
+// does. The bounded form, the default, limits it as constant_torque does: both bodies receive tau,
+// so the spin w_i + w_j changes at tau (1/I_i + 1/I_j), and |tau| <= |spin| / (2 dt (1/I_i +
+// 1/I_j)). docs/physics/rolling.md.
 #include <pebble/rolling/geometry.hpp>
 
 #include <string_view>
@@ -11,6 +15,8 @@
 namespace pebble::rolling {
 
 struct rvd {
+  bool bounded = true;  ///< limit the torque so that it cannot reverse the spin within one step
+
   using history_type = no_history;
   static constexpr bool active = true;
   static constexpr std::string_view name = "rvd";
@@ -28,7 +34,9 @@ struct rvd {
     const vec3 spin = tangential_part(g.angular_velocity_i + g.angular_velocity_j, g.normal);
     const double speed = spin.norm();
     if (speed == 0) return {};
-    const vec3 t = -c.lever(g.effective_radius) * g.normal_force / speed * spin;
+    const vec3 t = -opposing_torque_per_speed(c.lever(g.effective_radius) * g.normal_force, speed,
+                                              g, bounded) *
+                   spin;
     return {t, t};
   }
 };
