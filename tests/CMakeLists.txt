@@ -73,6 +73,7 @@ pebble_add_test(test_mass_properties SOURCES shape/mass_properties.cpp LABELS sh
 pebble_add_test(test_clump_dynamics SOURCES shape/clump_dynamics.cpp LABELS shape)
 pebble_add_test(test_rigid_rotation SOURCES verification/rigid_rotation.cpp LABELS verification)
 pebble_add_test(test_generators SOURCES shape/generators.cpp LABELS shape)
+pebble_add_test(test_filled_solid SOURCES shape/filled_solid.cpp LABELS shape)
 
 # Stress tests: each executable runs twice, its fast cases in the normal run (label stress) and
 # its doctest suite "long" on demand (labels stress;long: `ctest -L long`; scripts/test.sh

@@ -141,8 +141,7 @@ inline clump santos_particle(int k) {
     case 2:
       return fit_equal_spheres("santos-shape-2", arrangement::pair, 190.85 * mm3, 169.65 * mm2);
     case 3:
-      return fit_equal_spheres("santos-shape-3", arrangement::triangle, 260.92 * mm3,
-                               214.79 * mm2);
+      return fit_equal_spheres("santos-shape-3", arrangement::triangle, 260.92 * mm3, 214.79 * mm2);
     case 4:
       return fit_in_sphere("santos-shape-4", arrangement::triangle,
                            sphericity(260.42 * mm3, 243.96 * mm2), 10 * mm);
