@@ -27,6 +27,7 @@
 #include <pebble/io/wall_load_writer.hpp>
 #include <pebble/observe/angle_of_repose.hpp>
 #include <pebble/observe/at_time.hpp>
+#include <pebble/observe/boxes_about_axis.hpp>
 #include <pebble/observe/contact_statistics.hpp>
 #include <pebble/observe/every.hpp>
 #include <pebble/observe/observables.hpp>

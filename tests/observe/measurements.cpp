@@ -226,6 +226,50 @@ TEST_CASE("sampling grids: counts, mean and spread of components, histograms, fr
                        "histogram bins = 0"));
 }
 
+TEST_CASE("boxes about an axis: cells turned to their azimuth, components at each particle") {
+  const test::glass_and_wall m;
+  const double r = 1e-3;
+  // One box 0.1 m from the z axis at 90 degrees from x (its radial direction y, its tangential
+  // -x), 50 x 20 x 10 mm, centred 25 mm up; a second at 0 degrees.
+  boxes_about_axis layout{.boxes = {{0.1, std::numbers::pi / 2, 0.025, {0.05, 0.02, 0.01}},
+                                    {0.1, 0, 0.025, {0.05, 0.05, 0.05}}}};
+  layout.prepare("test");
+  const vec3 e_r(0, 1, 0), e_t(-1, 0, 0), centre(0, 0.1, 0.025);
+  CHECK(layout.cell_of(centre + 0.024 * e_r + 0.009 * e_t) == std::optional<std::size_t>(0));
+  CHECK(layout.cell_of(centre + 0.026 * e_r) == std::nullopt);  // beyond the radial half-edge
+  CHECK(layout.cell_of(centre + 0.011 * e_t) == std::nullopt);  // beyond the tangential one
+  CHECK(layout.cell_of(centre + vec3(0, 0, 0.006)) == std::nullopt);
+  CHECK(layout.cell_of({0.12, 0.02, 0.03}) == std::optional<std::size_t>(1));
+  CHECK(layout.volume(0) == doctest::Approx(1e-5));
+  // A particle at angle 0.2 rad in box 1 moving counterclockwise at 1 m/s and inward at 0.45
+  // m/s: V_r = V_x cos + V_y sin, V_theta = -V_x sin + V_y cos.
+  simulation<test::bundle<>> sim(m.mats);
+  const double theta = 0.2;
+  const vec3 at(0.1 * std::cos(theta), 0.1 * std::sin(theta), 0.025);
+  const vec3 v = -0.45 * vec3(std::cos(theta), std::sin(theta), 0) +
+                 1.0 * vec3(-std::sin(theta), std::cos(theta), 0);
+  sim.add(shape::sphere{r}, m.glass, at, v);
+  sampling_grid radial(layout, component_histogram{0, -1.1, 1.1, 11});
+  radial(sim);
+  const cell_statistics s = radial.statistics(1);
+  CHECK(s.particles == 1);
+  CHECK(s.mean_velocity.x() == pebble::test::relative(-0.45, 1e-12));
+  CHECK(s.mean_velocity.y() == pebble::test::relative(1.0, 1e-12));
+  CHECK(s.histogram[3] == 1);  // bins of 0.2 from -1.1: bin 3 is [-0.5, -0.3)
+  CHECK(radial.statistics(0).particles == 0);
+  CHECK(test::contains(test::message_of([] {
+                         boxes_about_axis bad{.boxes = {{0.1, 0, 0, {0.05, 0, 0.05}}}};
+                         bad.prepare("cells");
+                       }),
+                       "cells: box #0 size[1] = 0"));
+  CHECK(test::contains(test::message_of([] {
+                         boxes_about_axis bad{.reference = vec3::UnitZ(),
+                                              .boxes = {{0.1, 0, 0, {0.05, 0.05, 0.05}}}};
+                         bad.prepare("cells");
+                       }),
+                       "cells: reference"));
+}
+
 TEST_CASE("a column at rest: contact forces m g, 2 m g, ...; contacts and particles written") {
   const test::glass_and_wall m;
   simulation<test::bundle<>> sim(m.mats);

@@ -10,9 +10,9 @@
 #include <pebble/core/error.hpp>
 #include <pebble/core/particle_id.hpp>
 #include <pebble/core/vec3.hpp>
+#include <pebble/observe/once_per_step.hpp>
 #include <pebble/observe/packing.hpp>
 #include <pebble/wall/direction.hpp>
-#include <pebble/observe/once_per_step.hpp>
 
 #include <algorithm>
 #include <array>
@@ -77,6 +77,18 @@ struct cartesian_cells {
   vec3 components(const vec3&, const vec3& v) const noexcept { return v; }
 };
 
+/// The velocity v of a particle at x in components radial, tangential (counterclockwise about the
+/// unit `axis`) and axial about the axis through `base`, at the particle's own position.
+inline vec3 cylindrical_components(const vec3& base, const vec3& axis, const vec3& x,
+                                   const vec3& v) noexcept {
+  const vec3 offset = x - base;
+  const vec3 radial = offset - offset.dot(axis) * axis;
+  const double rho = radial.norm();
+  if (!(rho > 0)) return {0, 0, v.dot(axis)};  // on the axis: no radial direction
+  const vec3 e_r = radial / rho, e_t = axis.cross(e_r);
+  return {v.dot(e_r), v.dot(e_t), v.dot(axis)};
+}
+
 /// Cells of the cylinder of `radius` about the segment from `base` along `axis` for `length`,
 /// cut into counts[0] rings of equal width, counts[1] sectors (angle measured from a fixed
 /// direction perpendicular to the axis, counterclockwise about it) and counts[2] layers;
@@ -133,12 +145,7 @@ struct cylindrical_cells {
             (static_cast<double>(k) + 0.5) * length / static_cast<double>(counts[2])};
   }
   vec3 components(const vec3& x, const vec3& v) const noexcept {
-    const vec3 offset = x - base;
-    const vec3 radial = offset - offset.dot(axis) * axis;
-    const double rho = radial.norm();
-    if (!(rho > 0)) return {0, 0, v.dot(axis)};  // on the axis: no radial direction
-    const vec3 e_r = radial / rho, e_t = axis.cross(e_r);
-    return {v.dot(e_r), v.dot(e_t), v.dot(axis)};
+    return cylindrical_components(base, axis, x, v);
   }
 
  private:
