@@ -40,3 +40,11 @@ if(PEBBLE_BUILD_TESTS)
   set_tests_properties(study_angle_of_repose_small_spheres study_angle_of_repose_small_clumps
                        PROPERTIES LABELS studies)
 endif()
+
+pebble_add_study(seed_coater)
+if(PEBBLE_BUILD_TESTS)
+  add_test(NAME study_seed_coater_small
+           COMMAND study_seed_coater --case spheres-0.1,clumps-5 --particles 1000 --measure-from 0.6
+                   --time 1 --check --out ${CMAKE_CURRENT_BINARY_DIR}/out/seed_coater)
+  set_tests_properties(study_seed_coater_small PROPERTIES LABELS studies)
+endif()

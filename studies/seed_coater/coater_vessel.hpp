@@ -10,8 +10,11 @@
 //   orientation the paper's velocities after the baffle say (inward, -0.55 m/s, and onward,
 //   0.39 m/s, both at once).
 // - Their length, 80 mm (the inner end 97 mm from the axis, past the ring the seeds form against
-//   the wall), and height, from 5 mm above the base (less than a seed, so none pass beneath) to
-//   145 mm.
+//   the wall), and height, from 15 mm above the base (two seeds) to 145 mm: the bottom layer the
+//   base drags passes beneath and the baffles turn over the bed above it. Baffles reaching
+//   down to 5 mm jam the bed of spheres with rolling friction 0.1: the 15 mm gap at the wall
+//   clogs, the baffles hold the ring of seeds, and the base slides beneath a bed at rest
+//   (docs/studies/seed_coater.md).
 // - The two 50 mm measurement cubes (the paper's Figure 3 is not available): both centred 110 mm
 //   from the axis (85 to 135 mm, clear of the wall's 15 mm gap) and on the base (0 to 50 mm up,
 //   the bed's depth), the one "after" downstream of the baffle's inner end and the one "before"
@@ -32,7 +35,7 @@ struct coater_vessel {
   double base_rpm = 300;
   double baffle_angle = std::numbers::pi / 4;  ///< to the radius [rad]
   double clearance = 0.015;                    ///< between a baffle and the wall [m]
-  double baffle_length = 0.08, baffle_bottom = 0.005, baffle_top = 0.145;
+  double baffle_length = 0.08, baffle_bottom = 0.015, baffle_top = 0.145;
   double cell = 0.05;  ///< the measurement cubes' edge [m]
   double cell_radius = 0.11;
   double cell_gap = 0.005;  ///< between a cube and the baffle, along the tangent [m]
@@ -72,8 +75,8 @@ struct coater_vessel {
     const double after = std::atan2(inner.y(), inner.x()) + shift,
                  before = std::atan2(outer.y(), outer.x()) - shift;
     const pebble::vec3 cube(cell, cell, cell);
-    return {.boxes = {{cell_radius, after, 0.5 * cell, cube},
-                      {cell_radius, before, 0.5 * cell, cube}}};
+    return {
+        .boxes = {{cell_radius, after, 0.5 * cell, cube}, {cell_radius, before, 0.5 * cell, cube}}};
   }
 
   /// Where the seeds are poured in: the vessel's cylinder below the rim (the fill keeps clear

@@ -1,6 +1,7 @@
 #pragma once
 // A study's result as one CSV row, its fields listed once by the result type itself:
 //   template <class Visit> void fields(Visit&& visit) { visit("name", member); ... }
+// (a name is a const char* or a std::string)
 // with members of type std::string, int or double; the header, the row and the parsing of a
 // row read back follow from that list.
 #include <cstdio>
@@ -15,7 +16,7 @@ namespace study {
 template <class Record>
 std::string header_of(Record record) {
   std::string header;
-  record.fields([&](const char* name, const auto&) {
+  record.fields([&](const auto& name, const auto&) {
     if (!header.empty()) header += ',';
     header += name;
   });
@@ -25,7 +26,7 @@ std::string header_of(Record record) {
 template <class Record>
 std::string row_of(Record record) {
   std::string row;
-  record.fields([&](const char*, const auto& value) {
+  record.fields([&](const auto&, const auto& value) {
     if (!row.empty()) row += ',';
     using T = std::decay_t<decltype(value)>;
     if constexpr (std::is_same_v<T, std::string>) {
@@ -47,7 +48,7 @@ template <class Record>
 Record parse_row(const std::vector<std::string>& fields) {
   Record record;
   std::size_t k = 0;
-  record.fields([&](const char*, auto& value) {
+  record.fields([&](const auto&, auto& value) {
     const std::string& f = fields.at(k++);
     using T = std::decay_t<decltype(value)>;
     if constexpr (std::is_same_v<T, std::string>)
