@@ -16,6 +16,8 @@ endif()
 pebble_add_example(02_restitution)
 pebble_add_example(04_clump_shapes)
 pebble_add_example(05_coater_vessel)
+# The vessel is the seed-coater study's.
+target_include_directories(example_05_coater_vessel PRIVATE ${PROJECT_SOURCE_DIR}/studies/seed_coater)
 if(PEBBLE_BUILD_TESTS)
   add_test(NAME example_05_coater_vessel_quick
            COMMAND example_05_coater_vessel --particles 300 --time 0.1 --out ${CMAKE_CURRENT_BINARY_DIR}/out/05)

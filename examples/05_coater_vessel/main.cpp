@@ -1,6 +1,7 @@
-// The vessel of a rotary batch seed coater (the SATEC ML2000 of the seed-coater study in
-// docs/walls.md): a stationary cylinder 0.3 m across and 0.21 m high, a base turning at 300 rpm
-// and two vertical baffles at 45 deg to the radius, 15 mm from the wall. Corn seeds as spheres of
+// The vessel of a rotary batch seed coater (the SATEC ML2000 of the seed-coater study,
+// docs/studies/seed_coater.md, whose vessel header it uses): a stationary cylinder 0.3 m across
+// and 0.21 m high, a base turning at 300 rpm and two vertical baffles at 45 deg to the radius,
+// 15 mm from the wall. Corn seeds as spheres of
 // 7.5 mm +- 3 % (uniform), with the paper's Table 1 and 2 properties (shear modulus already
 // reduced a hundredfold there) and constant-torque rolling resistance (Zhou et al.'s model, as
 // the paper uses) of 0.1 between seeds and 0.01 against steel. The program reports the base's
@@ -11,12 +12,14 @@
 //                            [--checkpoint-minutes M] [--resume]
 // Ctrl-C writes a checkpoint and ends; --resume continues from it (common/checkpointed_run.hpp).
 //
-// The baffles' length (80 mm) and height above the base (5 mm to 145 mm) are not given by the
-// paper; they are chosen here.
+// The baffles' orientation, length and height are not given by the paper; coater_vessel.hpp says
+// what is chosen and why. The study itself runs EDEM's standard rolling friction, as the paper
+// did; this example keeps the constant torque.
 #include <pebble/pebble.hpp>
 
 #include <chrono>
 #include <cmath>
+#include <coater_vessel.hpp>
 #include <common/checkpointed_run.hpp>
 #include <common/run_options.hpp>
 #include <cstdio>
@@ -40,7 +43,9 @@ using pebble::vec3;
 constexpr pebble::wall_id<pebble::wall::disc> base{0};
 
 /// The torque the base's drive supplies about the axis [N m]: minus the seeds' torque on it.
-double drive_torque(const coater_simulation& s) { return -s.wall_torque(base, vec3::Zero()).z(); }
+double drive_torque(const coater_simulation& s) {
+  return -s.wall_torque(base, vec3::Zero()).z();
+}
 
 /// The seeds' mean velocity along the base's rotation [m/s].
 double mean_tangential_speed(const coater_simulation& s) {
@@ -84,30 +89,12 @@ int main(int argc, char** argv) {
   mats.pair(seed, seed, {.restitution = 0.6, .friction = 0.3, .rolling_friction = 0.1});
   mats.pair(seed, steel, {.restitution = 0.69, .friction = 0.3, .rolling_friction = 0.01});
 
-  const double radius = 0.15, height = 0.21, clearance = 0.015, d = 0.0075;
+  // The vessel of the seed-coater study: its walls and its choices (coater_vessel.hpp).
+  const study::coater_vessel vessel;
+  const double radius = vessel.radius, height = vessel.height, d = 0.0075;
   coater_simulation sim{mats};
   sim.gravity({0, 0, -9.81});
-  sim.add_wall(pebble::wall::cylinder{.axis = {0, 0, 1}, .radius = radius, .length = height},
-               steel);
-  sim.add_wall(pebble::wall::disc{.radius = radius, .spin = pebble::wall::rpm(300)}, steel);
-  // Each baffle runs inwards from 15 mm off the wall at 45 deg to the radius, its inner end
-  // trailing the base's rotation: seeds carried round by the base meet its face and are turned
-  // along it towards the wall (a choice; the paper gives the angle and the clearance only).
-  const double baffle_length = 0.08, bottom = 0.005, top = 0.145;
-  for (int k = 0; k < 2; ++k) {
-    const double azimuth = M_PI * k;
-    const vec3 radial(std::cos(azimuth), std::sin(azimuth), 0);
-    const vec3 ahead(-radial.y(), radial.x(), 0);  // the base turns this way at the baffle
-    const vec3 along = (-radial - ahead).normalized();
-    const vec3 outer = (radius - clearance) * radial;
-    sim.add_wall(pebble::wall::rectangle{.centre = outer + 0.5 * baffle_length * along +
-                                                   vec3(0, 0, 0.5 * (bottom + top)),
-                                         .direction_u = along,
-                                         .direction_v = {0, 0, 1},
-                                         .half_length_u = 0.5 * baffle_length,
-                                         .half_length_v = 0.5 * (top - bottom)},
-                 steel);
-  }
+  vessel.add_walls(sim, steel);
 
   // Seeds on a jittered lattice above the base, clear of the wall and the baffles.
   std::mt19937 rng(2024);
