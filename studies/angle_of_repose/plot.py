@@ -4,7 +4,6 @@ and prints its tables in Markdown.
 
     plot.py <study output directory> <png directory>
 """
-import csv
 import re
 import statistics
 import sys
@@ -12,6 +11,9 @@ from collections import defaultdict
 from pathlib import Path
 
 import matplotlib
+
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "shared"))
+import runs  # noqa: E402
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
@@ -30,15 +32,6 @@ PAPER.update({"edem-" + c: v for c, v in list(PAPER.items())})
 PAPER_SAVING = {"2": 79.65, "3": 85.29, "4": 82.05}
 
 
-def rows(path):
-    with open(path, newline="") as f:
-        return list(csv.DictReader(f))
-
-
-def results(out):
-    """Every finished run's row: the result.csv of each <case>-seed<K>/ (runs made by separate
-    processes each write their own; <out>/results.csv holds only the last process's)."""
-    return [r for path in sorted(out.glob("*-seed*/result.csv")) for r in rows(path)]
 
 
 def pile(r):
@@ -75,10 +68,7 @@ def last_frame(run):
 def main(out, png):
     out, png = Path(out), Path(png)
     png.mkdir(parents=True, exist_ok=True)
-    by_case = defaultdict(list)
-    for r in results(out):
-        by_case[r["case"]].append(r)
-    cases = [c for c in CASES if c in by_case]
+    by_case, cases = runs.by_case(out, CASES)
 
     # The angles against the paper's.
     fig, ax = plt.subplots(figsize=(8, 4.2))
@@ -101,7 +91,7 @@ def main(out, png):
     fig, ax = plt.subplots(figsize=(8, 4.2))
     for c in cases:
         seed = min(int(r["seed"]) for r in by_case[c])
-        e = rows(out / f"{c}-seed{seed}" / "energy.csv")
+        e = runs.rows(out / f"{c}-seed{seed}" / "energy.csv")
         ax.semilogy([float(r["time"]) for r in e],
                     [float(r["kinetic_translational_j"]) + float(r["kinetic_rotational_j"])
                      for r in e], label=c, lw=1)
@@ -144,9 +134,7 @@ def main(out, png):
 def tables(out):
     """The doc's tables in Markdown, printed: per case the angles over the seeds and the cost;
     per calibration target its steps."""
-    by_case = defaultdict(list)
-    for r in results(out):
-        by_case[r["case"]].append(r)
+    by_case, _ = runs.by_case(out, CASES)
 
     def sd(v):
         return statistics.stdev(v) if len(v) > 1 else 0.0
@@ -185,7 +173,7 @@ def tables(out):
         print(f"{path.stem}:")
         print("| mu_s,pp | eta_pp [mm] | angle [deg] | error [deg] | runs | wall per run [s] |")
         print("|---|---|---|---|---|---|")
-        for r in rows(path):
+        for r in runs.rows(path):
             print(f"| {float(r['sliding_friction']):.2f} | "
                   f"{1e3 * float(r['rolling_friction_m']):.4f} | {float(r['angle_deg']):.2f} | "
                   f"{float(r['error_deg']):.2f} | {r['runs']} | {float(r['wall_s']):.0f} |")
@@ -196,7 +184,7 @@ def calibration(out, png):
     standard error per sliding and rolling friction, and each target clump's band."""
     by_pair = defaultdict(list)
     for path in (out / "calibration" / "runs").glob("*-seed*/result.csv"):
-        for r in rows(path):
+        for r in runs.rows(path):
             m = re.match(r"mu([0-9.]+)-eta([0-9.]+)mm", r["case"])
             by_pair[(float(m.group(1)), float(m.group(2)))].append(pile(r))
     if not by_pair:
@@ -207,7 +195,7 @@ def calibration(out, png):
                     for (m, eta), v in by_pair.items() if m == mu)
         ax.errorbar([a[0] for a in at], [a[1] for a in at], yerr=[a[2] for a in at],
                     fmt="o-", color=f"C{k}", capsize=3, lw=1, label=f"spheres, mu_s {mu:.2f}")
-    finished = results(out)
+    finished = runs.results(out)
     for k, path in enumerate(sorted((out / "calibration").glob("*.csv"))):
         angles = [pile(r) for r in finished if r["case"] == path.stem]
         if len(angles) > 1:

@@ -4,13 +4,14 @@ prints its tables in Markdown.
 
     plot.py <study output directory> <png directory>
 """
-import csv
 import statistics
 import sys
-from collections import defaultdict
 from pathlib import Path
 
 import matplotlib
+
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "shared"))
+import runs  # noqa: E402
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
@@ -23,14 +24,6 @@ PEAK_RADIAL, PEAK_TANGENTIAL = -0.55, 0.39
 MEAN_RADIAL, MEAN_TANGENTIAL = -0.58, 0.42
 
 
-def rows(path):
-    with open(path, newline="") as f:
-        return list(csv.DictReader(f))
-
-
-def results(out):
-    """Every finished run's row: the result.csv of each <case>-seed<K>/."""
-    return [r for path in sorted(out.glob("*-seed*/result.csv")) for r in rows(path)]
 
 
 def mean_sd(values):
@@ -39,7 +32,7 @@ def mean_sd(values):
 
 def histograms(out, case, seeds):
     """Bin centres and the histograms' mean over the seeds, per column."""
-    tables = [rows(out / f"{case}-seed{s}" / "histograms.csv") for s in seeds]
+    tables = [runs.rows(out / f"{case}-seed{s}" / "histograms.csv") for s in seeds]
     centres = [0.5 * (float(r["bin_low_m_s"]) + float(r["bin_high_m_s"])) for r in tables[0]]
     columns = ["after_radial", "after_tangential", "before_radial", "before_tangential"]
     return centres, {c: [statistics.mean(float(t[k][c]) for t in tables)
@@ -49,10 +42,7 @@ def histograms(out, case, seeds):
 def main(out, png):
     out, png = Path(out), Path(png)
     png.mkdir(parents=True, exist_ok=True)
-    by_case = defaultdict(list)
-    for r in results(out):
-        by_case[r["case"]].append(r)
-    cases = [c for c in CASES if c in by_case]
+    by_case, cases = runs.by_case(out, CASES)
 
     # The histograms in both cubes, every case (the paper's Figures 7 to 10, 12 and 13).
     fig, axes = plt.subplots(2, 2, figsize=(11, 7.5), sharex=True)

@@ -35,9 +35,8 @@ struct boxes_about_axis {
   std::vector<box> boxes;
   vec3 across = vec3::UnitY();  ///< axis x reference, set by prepare
 
-  static constexpr std::array<const char*, 3> component_names{"v_radial", "v_tangential",
-                                                              "v_axial"};
-  static constexpr std::array<const char*, 3> coordinate_names{"r", "theta", "z"};
+  static constexpr auto component_names = cylindrical_component_names;
+  static constexpr auto coordinate_names = cylindrical_coordinate_names;
 
   void prepare(const std::string& where) {
     detail::require_finite_vector(detail::concat(where, ": base"), base);

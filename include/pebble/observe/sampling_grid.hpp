@@ -77,6 +77,11 @@ struct cartesian_cells {
   vec3 components(const vec3&, const vec3& v) const noexcept { return v; }
 };
 
+/// The names of a cylindrical layout's velocity components and of its coordinates.
+inline constexpr std::array<const char*, 3> cylindrical_component_names{"v_radial", "v_tangential",
+                                                                        "v_axial"};
+inline constexpr std::array<const char*, 3> cylindrical_coordinate_names{"r", "theta", "z"};
+
 /// The velocity v of a particle at x in components radial, tangential (counterclockwise about the
 /// unit `axis`) and axial about the axis through `base`, at the particle's own position.
 inline vec3 cylindrical_components(const vec3& base, const vec3& axis, const vec3& x,
@@ -102,9 +107,8 @@ struct cylindrical_cells {
   /// perpendicular to the axis, and axis x reference).
   vec3 reference = vec3::UnitX(), across = vec3::UnitY();
 
-  static constexpr std::array<const char*, 3> component_names{"v_radial", "v_tangential",
-                                                              "v_axial"};
-  static constexpr std::array<const char*, 3> coordinate_names{"r", "theta", "z"};
+  static constexpr auto component_names = cylindrical_component_names;
+  static constexpr auto coordinate_names = cylindrical_coordinate_names;
 
   void prepare(const std::string& where) {
     detail::require_finite_vector(detail::concat(where, ": base"), base);
