@@ -145,19 +145,19 @@ def tables(out):
     for c in CASES:
         if c not in by_case:
             continue
-        runs = sorted(by_case[c], key=lambda r: int(r["seed"]))
-        angles = [pile(r) for r in runs]
+        case_runs = sorted(by_case[c], key=lambda r: int(r["seed"]))
+        angles = [pile(r) for r in case_runs]
         plate = [statistics.mean(float(r[k]) for k in ("plate_lf_deg", "plate_lb_deg",
                                                         "plate_rf_deg", "plate_rb_deg"))
-                 for r in runs]
+                 for r in case_runs]
         value, error = PAPER[c]
         paper = f"{value:.2f}" + (f" +- {error:.2f}" if error else "")
         print(f"| {c} | {paper} | {statistics.mean(angles):.1f} +- {sd(angles):.1f} | "
               + " ".join(f"{a:.1f}" for a in angles)
               + f" | {statistics.mean(plate):.1f} +- {sd(plate):.1f} | "
-              f"{statistics.mean(float(r['flow_time_s']) for r in runs):.2f} | "
-              f"{statistics.mean(float(r['wall_s']) for r in runs):.0f} | "
-              f"{statistics.mean(float(r['us_per_particle_step']) for r in runs):.3f} |")
+              f"{statistics.mean(float(r['flow_time_s']) for r in case_runs):.2f} | "
+              f"{statistics.mean(float(r['wall_s']) for r in case_runs):.0f} | "
+              f"{statistics.mean(float(r['us_per_particle_step']) for r in case_runs):.3f} |")
     walls = {c: statistics.mean(float(r["wall_s"]) for r in by_case[c]) for c in by_case}
     print()
     print("| spheres for | their wall [s] | the shape's [s] | saving | paper's saving |")

@@ -109,26 +109,46 @@ def main(out, png):
           "| wall [s] | us / particle-step |")
     print("|---" * 15 + "|")
     for c in cases:
-        runs = by_case[c]
+        case_runs = by_case[c]
 
         def cell(key):
-            m, s = mean_sd([float(r[key]) for r in runs])
+            m, s = mean_sd([float(r[key]) for r in case_runs])
             return f"{m:.3f} +- {s:.3f}"
 
         def contacts(prefix):
             return statistics.mean(0.5 * float(r[prefix + "_particles"]) *
-                                   float(r[prefix + "_coordination"]) for r in runs)
+                                   float(r[prefix + "_coordination"]) for r in case_runs)
 
         def mean(key):
-            return statistics.mean(float(r[key]) for r in runs)
+            return statistics.mean(float(r[key]) for r in case_runs)
 
-        print(f"| {c} | {len(runs)} | {cell('after_mean_radial_m_s')} "
+        print(f"| {c} | {len(case_runs)} | {cell('after_mean_radial_m_s')} "
               f"| {mean('after_mode_radial_m_s'):.2f} | {cell('after_mean_tangential_m_s')} "
               f"| {mean('after_mode_tangential_m_s'):.2f} | {mean('after_particles'):.1f} "
               f"| {contacts('after'):.0f} | {cell('before_mean_radial_m_s')} "
               f"| {cell('before_mean_tangential_m_s')} | {mean('before_particles'):.1f} "
               f"| {contacts('before'):.0f} | {cell('drive_torque_Nm')} | {mean('wall_s'):.0f} "
               f"| {mean('us_per_particle_step'):.3f} |")
+    # Which rolling friction matches which clump: the total-variation distance between the
+    # spheres' histograms and the clump's (half the summed absolute differences of the bin
+    # fractions: 0 for the same histogram, 1 for histograms with no bin in common).
+    spheres = [c for c in SPHERES if c in by_case]
+    if spheres:
+        print()
+        print("| clump | cube, component | " +
+              " | ".join(f"mu_r {by_case[c][0]['rolling_friction']}" for c in spheres) +
+              " | nearest |")
+        print("|---" * (len(spheres) + 3) + "|")
+        for clump in [c for c in CLUMPS if c in by_case]:
+            _, target = histograms(out, clump, [int(r["seed"]) for r in by_case[clump]])
+            for column in target:
+                distances = []
+                for c in spheres:
+                    _, h = histograms(out, c, [int(r["seed"]) for r in by_case[c]])
+                    distances.append(0.5 * sum(abs(a - b) for a, b in zip(h[column], target[column])))
+                nearest = spheres[distances.index(min(distances))]
+                print(f"| {clump} | {column.replace('_', ' ')} | " +
+                      " | ".join(f"{d:.3f}" for d in distances) + f" | {nearest} |")
     print()
     print("| clump | volume error | RMS surface distance [mm] |")
     print("|---|---|---|")
