@@ -92,6 +92,20 @@ def main(out, png):
     fig.tight_layout()
     fig.savefig(png / "means.png", dpi=120)
 
+    # The bed's kinetic energy over time, the first seed of each case: steady, or locking.
+    fig, ax = plt.subplots(figsize=(7.5, 4.2))
+    for c in cases:
+        seed = min(int(r["seed"]) for r in by_case[c])
+        d = runs.rows(out / f"{c}-seed{seed}" / "drive.csv")
+        ax.semilogy([float(r["time"]) for r in d], [float(r["kinetic_j"]) for r in d],
+                    "-" if c in SPHERES else "--", lw=1, label=c)
+    ax.set_xlabel("time [s]")
+    ax.set_ylabel("kinetic energy of the seeds [J]")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(png / "energy.png", dpi=120)
+
     # Cost per run and per particle-step.
     fig, ax = plt.subplots(figsize=(7.5, 3.8))
     walls = [mean_sd([float(r["wall_s"]) for r in by_case[c]]) for c in cases]
