@@ -36,8 +36,11 @@ struct coater_bundle : pebble::defaults {
   using walls = pebble::walls<pebble::wall::cylinder, pebble::wall::disc, pebble::wall::rectangle>;
 };
 /// The paper's spheres take EDEM's standard rolling friction (a coefficient, as its Table 2
-/// gives); its clumps carry the shape instead, without rolling friction.
+/// gives); its clumps carry the shape instead, without rolling friction. The spheres also come
+/// with the bounded constant torque against the pair's relative rolling (Ai et al.'s type A),
+/// to tell what in EDEM's model the bed responds to.
 using sphere_coater = simulation<coater_bundle<shape::sphere, rolling::edem_standard>>;
+using relative_rolling_coater = simulation<coater_bundle<shape::sphere, rolling::constant_torque>>;
 using clump_coater = simulation<coater_bundle<shape::clump, rolling::none>>;
 
 /// A case: spheres with a seed-seed rolling friction, or clumps of `elements` spheres.
@@ -45,14 +48,25 @@ struct case_parameters {
   std::string name;
   int elements = 1;  ///< 1: spheres
   double rolling_friction = 0;
+  bool relative_rolling = false;  ///< spheres with rolling::constant_torque
 };
 
-/// The paper's cases: spheres with rolling friction 0.01 to 0.3, clumps of 5 to 20 spheres.
+/// The paper's cases: spheres with rolling friction 0.01 to 0.3, clumps of 5 to 20 spheres; and
+/// the spheres again with the constant torque (the same names after "ct-").
 inline const std::vector<case_parameters>& paper_cases() {
-  static const std::vector<case_parameters> all{
-      {"spheres-0.01", 1, 0.01}, {"spheres-0.05", 1, 0.05}, {"spheres-0.1", 1, 0.1},
-      {"spheres-0.2", 1, 0.2},   {"spheres-0.3", 1, 0.3},   {"clumps-5", 5, 0},
-      {"clumps-10", 10, 0},      {"clumps-15", 15, 0},      {"clumps-20", 20, 0}};
+  static const std::vector<case_parameters> all = [] {
+    std::vector<case_parameters> cases{
+        {"spheres-0.01", 1, 0.01}, {"spheres-0.05", 1, 0.05}, {"spheres-0.1", 1, 0.1},
+        {"spheres-0.2", 1, 0.2},   {"spheres-0.3", 1, 0.3},   {"clumps-5", 5, 0},
+        {"clumps-10", 10, 0},      {"clumps-15", 15, 0},      {"clumps-20", 20, 0}};
+    for (std::size_t k = 0; k < 5; ++k) {
+      case_parameters c = cases[k];
+      c.name = "ct-" + c.name;
+      c.relative_rolling = true;
+      cases.push_back(c);
+    }
+    return cases;
+  }();
   return all;
 }
 
@@ -263,6 +277,8 @@ inline coater_result run_case(const case_parameters& which, int seed, const coat
   std::filesystem::create_directories(c.directory);
   const auto done = read_records<coater_result>(c.directory / "result.csv");
   if (c.resume && done.size() == 1) return done.front();
+  if (which.elements == 1 && which.relative_rolling)
+    return run_coater<relative_rolling_coater>(which, seed, plan, c);
   if (which.elements == 1) return run_coater<sphere_coater>(which, seed, plan, c);
   return run_coater<clump_coater>(which, seed, plan, c);
 }

@@ -9,14 +9,15 @@
 //                     [--particles N] [--measure-from s] [--time s] [--baffle-bottom m]
 //                     [--threads N] [--check]
 //                     [--out dir] [--checkpoint-minutes M] [--resume]
-// Cases: spheres-0.01, -0.05, -0.1, -0.2, -0.3 (the seed-seed rolling friction), clumps-5,
-// -10, -15, -20 (the elements per seed). --time is the process time (the paper's is 25 s; the
-// default 4 s), --measure-from the start of the measuring window (default 1 s; the bed's mean
-// speed is steady from 0.3 s). --baffle-bottom is the baffles' height above the base (15 mm).
-// Writes <out>/<case>-seed<K>/ (drive.csv, histograms.csv, vessel.pvd, result.csv) and
-// <out>/results.csv. Each run has two phases, develop and measure, checkpointed as
-// common/checkpointed_run.hpp says; --resume keeps the finished runs and continues the
-// interrupted one. --check fails unless every run is plausible (coater_run.hpp).
+// Cases: spheres-0.01, -0.05, -0.1, -0.2, -0.3 (the seed-seed rolling friction, EDEM's
+// standard model), clumps-5, -10, -15, -20 (the elements per seed), and ct-spheres-0.01 ...
+// ct-spheres-0.3 (the spheres with the constant torque against relative rolling). --time is the
+// process time (the paper's is 25 s; the default 4 s), --measure-from the start of the measuring
+// window (default 1 s; the bed's mean speed is steady from 0.3 s). --baffle-bottom is the baffles'
+// height above the base (15 mm). Writes <out>/<case>-seed<K>/ (drive.csv, histograms.csv,
+// vessel.pvd, result.csv) and <out>/results.csv. Each run has two phases, develop and measure,
+// checkpointed as common/checkpointed_run.hpp says; --resume keeps the finished runs and continues
+// the interrupted one. --check fails unless every run is plausible (coater_run.hpp).
 #include <coater_run.hpp>
 #include <common/run_options.hpp>
 #include <cstdio>

@@ -18,12 +18,19 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 SPHERES = ["spheres-0.01", "spheres-0.05", "spheres-0.1", "spheres-0.2", "spheres-0.3"]
 CLUMPS = ["clumps-5", "clumps-10", "clumps-15", "clumps-20"]
-CASES = SPHERES + CLUMPS
+# The spheres with the constant torque against relative rolling.
+RELATIVE = ["ct-" + c for c in SPHERES]
+CASES = SPHERES + CLUMPS + RELATIVE
 # The paper's experiment after the baffle: the histograms' peaks and the means of both methods.
 PEAK_RADIAL, PEAK_TANGENTIAL = -0.55, 0.39
 MEAN_RADIAL, MEAN_TANGENTIAL = -0.58, 0.42
 
 
+
+
+def style(case):
+    """Spheres (EDEM's model) solid, clumps dashed, spheres with the constant torque dotted."""
+    return "-" if case in SPHERES else ":" if case in RELATIVE else "--"
 
 
 def mean_sd(values):
@@ -48,9 +55,8 @@ def main(out, png):
     fig, axes = plt.subplots(2, 2, figsize=(11, 7.5), sharex=True)
     for c in cases:
         centres, h = histograms(out, c, [int(r["seed"]) for r in by_case[c]])
-        style = "-" if c in SPHERES else "--"
         for ax, column in zip(axes.flat, h):
-            ax.plot(centres, h[column], style, marker=".", label=c)
+            ax.plot(centres, h[column], style(c), marker=".", label=c)
     for ax, column in zip(axes.flat, ["after_radial", "after_tangential", "before_radial",
                                       "before_tangential"]):
         if column == "after_radial":
@@ -98,7 +104,7 @@ def main(out, png):
         seed = min(int(r["seed"]) for r in by_case[c])
         d = runs.rows(out / f"{c}-seed{seed}" / "drive.csv")
         ax.semilogy([float(r["time"]) for r in d], [float(r["kinetic_j"]) for r in d],
-                    "-" if c in SPHERES else "--", lw=1, label=c)
+                    style(c), lw=1, label=c)
     ax.set_xlabel("time [s]")
     ax.set_ylabel("kinetic energy of the seeds [J]")
     ax.grid(alpha=0.3)
@@ -110,7 +116,8 @@ def main(out, png):
     fig, ax = plt.subplots(figsize=(7.5, 3.8))
     walls = [mean_sd([float(r["wall_s"]) for r in by_case[c]]) for c in cases]
     ax.bar(range(len(cases)), [w for w, _ in walls], yerr=[s for _, s in walls], capsize=3,
-           color=["tab:blue" if c in SPHERES else "tab:orange" for c in cases])
+           color=["tab:blue" if c in SPHERES else "tab:green" if c in RELATIVE else "tab:orange"
+                  for c in cases])
     ax.set_xticks(range(len(cases)))
     ax.set_xticklabels(cases, rotation=25)
     ax.set_ylabel("wall time per run [s]")
