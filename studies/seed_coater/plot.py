@@ -171,6 +171,17 @@ def main(out, png):
                 print(f"| {clump} | {column.replace('_', ' ')} | " +
                       " | ".join(f"{d:.3f}" for d in distances) + f" | {nearest} |")
     print()
+    print("| case | runs | process time [s] | wall per run [s] | wall per simulated second [s] "
+          "| us per particle-step | time step [us] |")
+    print("|---" * 7 + "|")
+    for c in cases:
+        case_runs = by_case[c]
+        wall = statistics.mean(float(r["wall_s"]) for r in case_runs)
+        simulated = float(case_runs[0]["measured_to_s"])
+        print(f"| {c} | {len(case_runs)} | {simulated:.0f} | {wall:.0f} | {wall / simulated:.0f} "
+              f"| {statistics.mean(float(r['us_per_particle_step']) for r in case_runs):.3f} "
+              f"| {1e6 * float(case_runs[0]['time_step_s']):.1f} |")
+    print()
     print("| clump | volume error | RMS surface distance [mm] |")
     print("|---|---|---|")
     for c in [c for c in CLUMPS if c in by_case]:
