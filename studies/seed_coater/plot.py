@@ -33,6 +33,16 @@ def style(case):
     return "-" if case in SPHERES else ":" if case in RELATIVE else "--"
 
 
+def finish(fig, ax, xlabel, ylabel, file):
+    """Labels, grid and legend of a one-axes figure, saved to file."""
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(file, dpi=120)
+
+
 def mean_sd(values):
     return statistics.mean(values), statistics.stdev(values) if len(values) > 1 else 0.0
 
@@ -91,12 +101,8 @@ def main(out, png):
             ax.text(0.31, v, c, fontsize=7, color=colour, va="center")
         ax.axhline(paper, color=colour, lw=3, alpha=0.2, label=f"paper's mean {label}")
     ax.set_xscale("log")
-    ax.set_xlabel("spheres' rolling friction mu_r")
-    ax.set_ylabel("mean velocity after the baffle [m/s]")
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=7)
-    fig.tight_layout()
-    fig.savefig(png / "means.png", dpi=120)
+    finish(fig, ax, "spheres' rolling friction mu_r", "mean velocity after the baffle [m/s]",
+           png / "means.png")
 
     # The bed's kinetic energy over time, the first seed of each case: steady, or locking.
     fig, ax = plt.subplots(figsize=(7.5, 4.2))
@@ -105,12 +111,7 @@ def main(out, png):
         d = runs.rows(out / f"{c}-seed{seed}" / "drive.csv")
         ax.semilogy([float(r["time"]) for r in d], [float(r["kinetic_j"]) for r in d],
                     style(c), lw=1, label=c)
-    ax.set_xlabel("time [s]")
-    ax.set_ylabel("kinetic energy of the seeds [J]")
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=7)
-    fig.tight_layout()
-    fig.savefig(png / "energy.png", dpi=120)
+    finish(fig, ax, "time [s]", "kinetic energy of the seeds [J]", png / "energy.png")
 
     # Cost per run and per particle-step.
     fig, ax = plt.subplots(figsize=(7.5, 3.8))
