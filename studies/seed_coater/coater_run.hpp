@@ -83,8 +83,8 @@ inline insert::size_distribution seed_sizes() {
 
 /// The corn kernel the clumps fill (the paper scanned one by X-ray tomography; its shape is not
 /// published): a tapered ellipsoid 11.5 mm long, 8.1 mm wide and 5.0 mm thick at its widest,
-/// its crown 1.4 times its tip's section, with the volume of a 7.5 mm sphere (the fill scales
-/// each copy to its drawn equivalent diameter).
+/// its cross sections wider towards the crown (scaled by 1 + 0.4 x / a); the fill scales each
+/// copy to its drawn equivalent diameter.
 inline shape::generate::tapered_ellipsoid corn_kernel() {
   return {.a = 5.75e-3, .b = 3.8e-3, .c = 2.35e-3, .taper = 0.4};
 }

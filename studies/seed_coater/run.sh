@@ -4,7 +4,7 @@
 #   bash studies/seed_coater/run.sh [study options]
 # With no options (or --resume alone): every sphere case and the 5-sphere clumps with three
 # seeds each, 4 s of process time measured from 1 s, and the 10-, 15- and 20-sphere clumps with
-# one seed each, 2 s measured from 1 s; two runs at a time (one thread each), about 1.5 hours
+# one seed each, 2 s measured from 1 s; two runs at a time (one thread each), about 80 minutes
 # on two cores
 # (docs/studies/seed_coater.md); --resume continues after an interruption (Ctrl-C writes a
 # checkpoint) and keeps the finished runs. Other options run one stream with them, e.g.
