@@ -101,15 +101,21 @@ struct coater_plan {
 /// The histograms' bins: 11 (the paper's number) of 0.2 m/s from -1.1 to 1.1 m/s.
 constexpr int histogram_bins = 11;
 constexpr double histogram_low = -1.1, histogram_high = 1.1;
+constexpr double histogram_width = (histogram_high - histogram_low) / histogram_bins;
 
-/// The drive's torque about the axis, averaged over the samples: minus the seeds' torque on the
-/// base (wall_id<disc> 0).
+/// The drive's torque about the axis: minus the seeds' torque on the base (wall_id<disc> 0).
+template <class Simulation>
+double drive_torque(const Simulation& s) {
+  return -s.wall_torque(wall_id<wall::disc>{0}, vec3::Zero()).z();
+}
+
+/// The drive's torque averaged over the samples.
 struct torque_average {
   double sum = 0;
   double samples = 0;
   template <class Simulation>
   void operator()(const Simulation& s) {
-    sum -= s.wall_torque(wall_id<wall::disc>{0}, vec3::Zero()).z();
+    sum += drive_torque(s);
     samples += 1;
   }
   double mean() const { return samples > 0 ? sum / samples : 0; }
@@ -125,8 +131,7 @@ cell_findings findings_of(const Grid& radial, const Grid& tangential, std::size_
   const cell_statistics r = radial.statistics(cell), t = tangential.statistics(cell);
   const auto mode = [](const std::vector<double>& h) {
     const auto fullest = std::max_element(h.begin(), h.end()) - h.begin();
-    const double width = (histogram_high - histogram_low) / histogram_bins;
-    return histogram_low + (static_cast<double>(fullest) + 0.5) * width;
+    return histogram_low + (static_cast<double>(fullest) + 0.5) * histogram_width;
   };
   return {.particles = r.particles,
           .coordination = r.coordination,
@@ -182,16 +187,13 @@ coater_result run_coater(const case_parameters& which, int seed, const coater_pl
   sim.skin(0.2 * smallest);
 
   stepping_clock clock;
-  const auto drive = [](const Simulation& s) {
-    return -s.wall_torque(wall_id<wall::disc>{0}, vec3::Zero()).z();
-  };
   auto series =
-      every(0.01, io::series_writer<Simulation>(
-                      c.directory / "drive.csv",
-                      {{"drive_torque_Nm", drive}, {"kinetic_j", [](const Simulation& s) {
-                                                      return observe(s).kinetic_translational +
-                                                             observe(s).kinetic_rotational;
-                                                    }}}));
+      every(0.01, io::series_writer<Simulation>(c.directory / "drive.csv",
+                                                {{"drive_torque_Nm", drive_torque<Simulation>},
+                                                 {"kinetic_j", [](const Simulation& s) {
+                                                    return observe(s).kinetic_translational +
+                                                           observe(s).kinetic_rotational;
+                                                  }}}));
   auto frames = every(plan.frame_interval, io::vtk_writer{c.directory / "vessel"});
   using grid = sampling_grid<boxes_about_axis>;
   auto radial = every(plan.sample_interval,
@@ -232,16 +234,16 @@ coater_result run_coater(const case_parameters& which, int seed, const coater_pl
   r.us_per_particle_step = 1e6 * r.wall / (r.steps * r.particles);
   write_records(c.directory / "result.csv", std::vector{r});
 
+  // The four histograms: after and before the baffle, radial and tangential.
+  const std::array<std::vector<double>, 4> h{
+      radial.observer().statistics(0).histogram, tangential.observer().statistics(0).histogram,
+      radial.observer().statistics(1).histogram, tangential.observer().statistics(1).histogram};
   std::vector<std::string> rows;
-  for (int b = 0; b < histogram_bins; ++b) {
-    const double width = (histogram_high - histogram_low) / histogram_bins;
-    const auto k = static_cast<std::size_t>(b);
+  for (std::size_t k = 0; k < histogram_bins; ++k) {
+    const double low = histogram_low + static_cast<double>(k) * histogram_width;
     char row[256];
-    std::snprintf(row, sizeof row, "%.3f,%.3f,%.6g,%.6g,%.6g,%.6g", histogram_low + b * width,
-                  histogram_low + (b + 1) * width, radial.observer().statistics(0).histogram[k],
-                  tangential.observer().statistics(0).histogram[k],
-                  radial.observer().statistics(1).histogram[k],
-                  tangential.observer().statistics(1).histogram[k]);
+    std::snprintf(row, sizeof row, "%.3f,%.3f,%.6g,%.6g,%.6g,%.6g", low, low + histogram_width,
+                  h[0][k], h[1][k], h[2][k], h[3][k]);
     rows.emplace_back(row);
   }
   write_csv(c.directory / "histograms.csv",

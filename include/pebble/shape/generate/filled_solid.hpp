@@ -41,13 +41,10 @@ struct filled_solid {
 
 namespace detail {
 
-/// The sample points: the centres of a grid of cubes, `resolution` along the box's longest
-/// side, that lie inside the solid.
+/// The sample points: the centres of the cubes of side h filling the box [low, high] from
+/// `low` that lie inside the solid.
 template <class Solid>
-std::vector<vec3> interior_points(const Solid& solid, int resolution) {
-  const auto [low, high] = solid.bounds();
-  const vec3 size = high - low;
-  const double h = size.maxCoeff() / resolution;
+std::vector<vec3> interior_points(const Solid& solid, const vec3& low, const vec3& high, double h) {
   std::vector<vec3> inside;
   for (double x = low.x() + h / 2; x < high.x(); x += h)
     for (double y = low.y() + h / 2; y < high.y(); y += h)
@@ -83,9 +80,10 @@ filled_solid fill_solid(std::string type_name, const Solid& solid, int n, int re
                                    pebble::detail::bound::closed, 256,
                                    pebble::detail::bound::closed);
   solid.validate(where);
-  const std::vector<vec3> samples = detail::interior_points(solid, resolution);
+  const auto [origin, corner] = solid.bounds();
+  const double h = (corner - origin).maxCoeff() / resolution;  // the samples' spacing
+  const std::vector<vec3> samples = detail::interior_points(solid, origin, corner, h);
   const std::vector<vec3> surface = solid.surface_points();
-  const double h = (solid.bounds().second - solid.bounds().first).maxCoeff() / resolution;
 
   // Candidates: every second sample point along each axis of the grid.
   struct candidate {
@@ -93,7 +91,6 @@ filled_solid fill_solid(std::string type_name, const Solid& solid, int n, int re
     double radius;
   };
   std::vector<candidate> candidates;
-  const vec3 origin = solid.bounds().first;
   for (const vec3& p : samples) {
     const vec3 index = (p - origin) / h;
     const auto even = [](double u) { return static_cast<long>(std::floor(u)) % 2 == 0; };
