@@ -658,6 +658,7 @@ class simulation {
       if (!work_.take_restored(a, static_cast<std::uint32_t>(bodies_.size()),
                                static_cast<std::uint32_t>(elements)))
         share_work();
+      if (!neighbors_.stale()) count_rolling_shares();  // derived from the lists, not stored
       walls_.share_loads(threads());
     }
   }
@@ -790,8 +791,15 @@ class simulation {
     gather_pending_spills();
     if (neighbors_.rebuild(bodies_, walls_, numbering_, steps_, work_))
       work_.forget_work();  // counted in the old order
+    count_rolling_shares();
     share_work();
     guard_.bound(bodies_, neighbors_, gravity_, dt_);
+  }
+
+  /// Counts the lists' contacts per body for a rolling model whose bound they share.
+  void count_rolling_shares() {
+    if constexpr (rolling::uses_contact_counts<rolling_model>)
+      shares_.count(bodies_, neighbors_.pairs(), walls_);
   }
 
   /// Surveys the touching contacts after a scene change (simulation/overlap_survey.hpp):
@@ -868,7 +876,7 @@ class simulation {
     ledger_.clear_records(threads());
     work_.contact_pass([&](auto& share, unsigned t) {
       return pass_.template evaluate_share<Commit>(share, t, step, bodies_, neighbors_.pairs(),
-                                                   walls_, pairs_, ledger_);
+                                                   walls_, pairs_, shares_, ledger_);
     });
     if (gathering == spill_gathering::now) gather_pending_spills();
     walls_.gather_loads(threads());
@@ -887,7 +895,8 @@ class simulation {
   /// current positions and velocities; none while the lists are stale.
   template <class F>
   void visit_touching(F&& f) const {
-    if (!neighbors_.stale()) pass_.visit_touching(bodies_, neighbors_.pairs(), walls_, pairs_, f);
+    if (!neighbors_.stale())
+      pass_.visit_touching(bodies_, shares_, neighbors_.pairs(), walls_, pairs_, f);
   }
 
   /// Work the scene's changes left for the next step (or update_loads) to do first.
@@ -904,6 +913,8 @@ class simulation {
   pair_table_type pairs_;
   bodies_type bodies_;
   neighbor_tracker_type neighbors_;
+  /// The contacts' shares of a bounded rolling model's bound, counted at each list build
+  detail::rolling_shares shares_;
   [[no_unique_address]] wall_store walls_;
   [[no_unique_address]] ledger_type ledger_;
   detail::particle_numbering numbering_;  ///< particle indices against storage slots

@@ -246,7 +246,7 @@ TEST_CASE("RVD between two spheres: the bound is half the torque that stops w_i 
   g.angular_velocity_j = vec3(0, 1e-3, 0);
   g.normal_force = 2;
   g.effective_radius = 0.5e-3;
-  g.inverse_inertia_sum = 4e8;
+  g.shared_inverse_inertia = 4e8;
   g.time_step = 1e-6;
   const rolling::friction_coefficients c{0.1, 0};
   rolling::no_history h;
@@ -260,4 +260,103 @@ TEST_CASE("RVD between two spheres: the bound is half the torque that stops w_i 
   // Fast enough, the bounded torque is the plain one.
   g.angular_velocity_i = vec3(0, 1, 0);
   CHECK(rolling::rvd{}.evaluate(g, c, h).on_i.y() == doctest::Approx(-1e-4).epsilon(1e-12));
+}
+
+namespace {
+
+/// A sphere squeezed between four planes at x = +-a and y = +-a, without gravity or sliding
+/// friction (whose spring would hold the spin too), spun slightly about z, which lies across all
+/// four normals: each contact's torque brakes the same spin. Returns the largest spin over 200
+/// steps after 200 steps.
+template <class Rolling>
+double largest_spin_between_four_walls(rolling_scene& s, double a) {
+  s.mats.pair(s.glass, s.floor, {.restitution = 0.5, .friction = 0, .rolling_friction = 0.05});
+  simulation<test::bundle<contact::hertz_mindlin, Rolling>> sim(s.mats);
+  for (const vec3& n : {vec3(1, 0, 0), vec3(-1, 0, 0), vec3(0, 1, 0), vec3(0, -1, 0)})
+    sim.add_wall(wall::plane{-a * n, n}, s.floor);
+  sim.add(shape::sphere{r}, s.glass, vec3::Zero(), vec3::Zero(), vec3(0, 0, 1e-4));
+  sim.time_step(0.2 * sim.rayleigh_time_step());
+  for (int k = 0; k < 200; ++k) sim.step();
+  double largest = 0;
+  for (int k = 0; k < 200; ++k) {
+    sim.step();
+    largest = std::max(largest, sim.angular_velocity({0}).norm());
+  }
+  return largest;
+}
+
+}  // namespace
+
+TEST_CASE("bounded rolling with four contacts braking one spin: the shared bound settles it") {
+  // Each contact's own bound, half the torque that stops the spin in a step, would sum to twice
+  // the stopping torque over four contacts, beyond the stability limit: the spin would keep
+  // reversing (it does, when every body's count is taken as 1). Shared by the four (z = 4), the
+  // bound lets their sum stop it.
+  const double mu_r = 0.05, overlap = 1e-4 * r;
+  rolling_scene s(mu_r);
+  const double mass = density * 4.0 / 3.0 * M_PI * r * r * r, inertia = 0.4 * mass * r * r;
+  // The Hertz force F = 4/3 E* sqrt(r) delta^1.5, and the change of the spin in one step of
+  // one plain torque, mu_r r F dt / I.
+  const auto& m = s.mats[s.glass];
+  const double e_star = 1 / ((1 - 0.09) / m.young_modulus + (1 - 0.09) / 2.1e11);
+  const double force = 4.0 / 3.0 * e_star * std::sqrt(r) * std::pow(overlap, 1.5);
+  simulation<test::bundle<contact::hertz_mindlin, rolling::rvd>> probe(s.mats);
+  probe.add(shape::sphere{r}, s.glass, vec3::Zero());
+  const double one_step = mu_r * r * force * 0.2 * probe.rayleigh_time_step() / inertia;
+  CHECK(largest_spin_between_four_walls<rolling::rvd>(s, r - overlap) < 1e-3 * one_step);
+  CHECK(largest_spin_between_four_walls<rolling::constant_torque>(s, r - overlap) <
+        1e-3 * one_step);
+}
+
+namespace {
+
+// Stand-ins for the bodies, the pair list and a wall set with an analytic wall and a mesh, as
+// rolling_shares::count reads them.
+struct two_element_bodies {  // bodies 0 and 1 of two elements each, body 2 of one
+  std::size_t size() const { return 3; }
+  std::uint32_t body_of(std::uint32_t e) const { return e / 2; }
+  double rolling_inverse_inertia(std::uint32_t b) const { return 10.0 * (b + 1); }
+};
+struct pair_rows {  // element 0 - elements 2, 3, 4; element 2 - element 4
+  std::vector<std::uint32_t> begin{0, 3, 3, 4, 4, 4}, neighbors{2, 3, 4, 4};
+  std::size_t rows() const { return begin.size() - 1; }
+  std::uint32_t row_begin(std::uint32_t i) const { return begin[i]; }
+  std::uint32_t row_end(std::uint32_t i) const { return begin[i + 1]; }
+  std::uint32_t neighbor(std::uint32_t slot) const { return neighbors[slot]; }
+};
+struct plane_candidates {
+  std::vector<std::uint32_t> elements;
+  std::size_t size() const { return elements.size(); }
+  std::uint32_t element(std::size_t k) const { return elements[k]; }
+};
+struct mesh_candidates : plane_candidates {
+  static constexpr std::size_t slot_count = 4;
+  std::vector<std::uint32_t> starts;  // each candidate's triangles [starts[k], starts[k + 1])
+  index_range triangles(std::size_t k) const { return {starts[k], starts[k + 1]}; }
+};
+template <class Candidates>
+struct candidate_set {
+  std::vector<Candidates> candidates;
+};
+struct two_sets {
+  candidate_set<plane_candidates> planes{{{{1, 4}}, {{4}}}};
+  candidate_set<mesh_candidates> meshes{{mesh_candidates{{{3}}, {0, 6}}}};
+  template <class F>
+  void for_each_set(F&& f) const {
+    f(planes);
+    f(meshes);
+  }
+};
+
+}  // namespace
+
+TEST_CASE("rolling shares: each body's contact candidates over its moment of inertia") {
+  detail::rolling_shares shares;
+  shares.count(two_element_bodies{}, pair_rows{}, two_sets{});
+  // Body 0: three pairs from element 0, and element 1 on a plane. Body 1: its elements 2 and 3
+  // are in three pairs, and element 3 near a mesh, with six triangles but at most four slots.
+  // Body 2: two pairs and two planes.
+  CHECK(shares[0] == 4 * 10.0);
+  CHECK(shares[1] == 7 * 20.0);
+  CHECK(shares[2] == 4 * 30.0);
 }

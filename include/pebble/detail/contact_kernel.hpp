@@ -22,7 +22,8 @@ struct contact_frame {
   /// The angular velocities during the last drift (read as drift_velocity is)
   vec3 drift_angular_velocity_i;
   vec3 drift_angular_velocity_j;
-  double inverse_inertia_sum;  ///< 1/I_i + 1/I_j about the rolling axis
+  /// rolling::geometry::shared_inverse_inertia, set only for rolling models that read it
+  double shared_inverse_inertia;
   /// Centre-to-contact distances, set only for rolling models that read them
   double arm_length_i;
   double arm_length_j;
@@ -76,7 +77,7 @@ inline contact_loads resolve_contact(const Contact& law, const Rolling& rolling_
                                f.angular_velocity_j,
                                loads.law.normal,
                                f.effective_radius,
-                               f.inverse_inertia_sum,
+                               f.shared_inverse_inertia,
                                SeparateDrift ? f.drift_angular_velocity_i : f.angular_velocity_i,
                                SeparateDrift ? f.drift_angular_velocity_j : f.angular_velocity_j,
                                step.time_step,

@@ -4,8 +4,10 @@
 //   in place of mu_r R*).
 // Its magnitude does not depend on speed, so near rest the plain form reverses w_rt every step
 // (chatter). The bounded form, the default, limits the magnitude so that it cannot reverse w_rt
-// within one step, |tau| <= |w_rt| / (2 dt (1/I_i + 1/I_j)). Near rest it then acts like a
-// viscous torque, so a body held on a slope creeps at a speed proportional to dt.
+// within one step, |tau| <= |w_rt| / (2 dt k), k = 2 max(z_i / I_i, z_j / I_j) (z_i / I_i at a
+// wall), z a body's contacts, so that the bounds of all a body's contacts together cannot
+// either (for one contact between equal bodies k = 1/I_i + 1/I_j). Near rest it then acts like
+// a viscous torque, so a body held on a slope creeps at a speed proportional to dt.
 // docs/physics/rolling.md.
 #include <pebble/rolling/geometry.hpp>
 
@@ -18,6 +20,8 @@ struct constant_torque {
 
   using history_type = no_history;
   static constexpr bool active = true;
+  /// The bound reads geometry::shared_inverse_inertia.
+  static constexpr bool uses_contact_counts = true;
   static constexpr std::string_view name = "constant_torque";
   void validate() const noexcept {}
 

@@ -13,8 +13,13 @@ struct geometry {
   vec3 angular_velocity_j;     ///< w_j, a wall's own rotation for a wall contact [rad/s]
   double normal_force;         ///< F_n >= 0 after the clamp [N]
   double effective_radius;     ///< R* of the element spheres [m]
-  double inverse_inertia_sum;  ///< 1/I_i + 1/I_j about the rolling axis (1/I_i for a wall) [1/(kg
-                               ///< m^2)]
+  /// How fast this contact's torque may be taken to change the spin it brakes, its bodies'
+  /// other contacts counted: 2 max(z_i / I_i, z_j / I_j), z_i / I_i for a wall, z a body's
+  /// contact candidates and I its moment of inertia about the rolling axis
+  /// (simulation/rolling_shares.hpp). For one contact between two equal bodies it is
+  /// 1/I_i + 1/I_j. Filled only for models that declare
+  /// `static constexpr bool uses_contact_counts = true` [1/(kg m^2)].
+  double shared_inverse_inertia;
   /// w_i and w_j during the last drift, the ones that turned the bodies: a history that
   /// accumulates a rotation advances with these, times history_step [rad/s].
   vec3 drift_angular_velocity_i;
@@ -66,6 +71,12 @@ constexpr bool uses_arm_lengths = requires {
   requires Model::uses_arm_lengths;
 };
 
+/// Whether a rolling model reads geometry::shared_inverse_inertia.
+template <class Model>
+constexpr bool uses_contact_counts = requires {
+  requires Model::uses_contact_counts;
+};
+
 /// Tangential part of the relative angular velocity during the last drift: what a rolling
 /// rotation accumulates, times history_step.
 inline vec3 relative_rolling_drift(const geometry& g) noexcept {
@@ -73,15 +84,16 @@ inline vec3 relative_rolling_drift(const geometry& g) noexcept {
 }
 
 /// |tau| / |w| for a torque of magnitude `magnitude` [N m] that opposes a spin w of norm
-/// `speed` > 0 [rad/s], a spin that the torque changes at a rate of |tau| (1/I_i + 1/I_j).
-/// Bounded, it is at most half the torque that would stop w in one step,
-/// |w| / (2 dt (1/I_i + 1/I_j)): the full amount sits exactly on the stability limit of the
-/// velocity Verlet predictor (a period-two chatter of the torque). Both branches over |w| from
-/// one division. docs/physics/rolling.md.
+/// `speed` > 0 [rad/s]. Bounded, it is at most |w| / (2 dt k), k = g.shared_inverse_inertia.
+/// For a lone contact, k = 1/I_i + 1/I_j is the rate at which tau changes w, and the bound is
+/// half the torque that would stop w in one step: the full amount sits exactly on the stability
+/// limit of the velocity Verlet predictor (a period-two chatter of the torque). Shared by the
+/// bodies' z contacts, k keeps every body's summed bounded torque below that limit with the same
+/// margin (docs/physics/rolling.md). Both branches over |w| from one division.
 inline double opposing_torque_per_speed(double magnitude, double speed, const geometry& g,
                                         bool bounded) noexcept {
-  if (!bounded || g.inverse_inertia_sum <= 0) return magnitude / speed;
-  const double step_inertia = g.time_step * g.inverse_inertia_sum;
+  if (!bounded || g.shared_inverse_inertia <= 0) return magnitude / speed;
+  const double step_inertia = g.time_step * g.shared_inverse_inertia;
   return std::min(magnitude * step_inertia, 0.5 * speed) / (speed * step_inertia);
 }
 

@@ -5,9 +5,11 @@
 // For a wall contact u is the unit tangential part of w_i. Both bodies receive the same torque,
 // so it dissipates but does not conserve angular momentum. Its magnitude does not depend on speed,
 // so near rest the plain form reverses the spin every step (chatter), as the plain constant torque
-// does. The bounded form, the default, limits it as constant_torque does: both bodies receive tau,
-// so the spin w_i + w_j changes at tau (1/I_i + 1/I_j), and |tau| <= |spin| / (2 dt (1/I_i +
-// 1/I_j)). docs/physics/rolling.md.
+// does. The bounded form, the default, limits it as constant_torque does: |tau| <= |spin| / (2 dt
+// k), k = 2 max(z_i / I_i, z_j / I_j) (z_i / I_i at a wall), z a body's contacts: for one
+// contact between equal bodies, k = 1/I_i + 1/I_j is the rate at which tau changes w_i + w_j,
+// and the bound half the torque that stops the spin in a step; shared by z contacts, their sum
+// cannot reverse a body's spin either. docs/physics/rolling.md.
 #include <pebble/rolling/geometry.hpp>
 
 #include <string_view>
@@ -19,6 +21,8 @@ struct rvd {
 
   using history_type = no_history;
   static constexpr bool active = true;
+  /// The bound reads geometry::shared_inverse_inertia.
+  static constexpr bool uses_contact_counts = true;
   static constexpr std::string_view name = "rvd";
   static constexpr bool conserves_angular_momentum = false;  ///< both bodies get the same torque
   void validate() const noexcept {}

@@ -3,8 +3,8 @@
 // thread's share, through the contact law and rolling model it holds, and the visitor of the
 // touching contacts that observers use. Both walk the contacts with the same two functions
 // (walk_pairs, walk_wall), the only places contact frames are built, so the geometry and
-// kinematics of a contact are written once. The bodies, lists, walls, pair constants, ledger and
-// the share's load target are given to it.
+// kinematics of a contact are written once. The bodies, lists, walls, pair constants, rolling
+// shares, ledger and the share's load target are given to it.
 #include <pebble/core/contact_history.hpp>
 #include <pebble/core/index_range.hpp>
 #include <pebble/core/inline.hpp>
@@ -14,6 +14,7 @@
 #include <pebble/observe/energy_ledger.hpp>
 #include <pebble/rolling/geometry.hpp>
 #include <pebble/simulation/contact_levers.hpp>
+#include <pebble/simulation/rolling_shares.hpp>
 #include <pebble/simulation/work_split.hpp>
 #include <pebble/state/sphere_bodies.hpp>
 #include <pebble/wall/mesh.hpp>
@@ -61,7 +62,7 @@ class contact_pass {
   template <bool Commit, class Bodies, class PairList, class Walls, class Share, class Ledger>
   double evaluate_share(Share& share, unsigned lane, load_step step, Bodies& bodies,
                         PairList& pair_list, Walls& walls, const pair_table_type& pairs,
-                        Ledger& ledger) const {
+                        const rolling_shares& shares, Ledger& ledger) const {
     state::zero_loads(bodies.force.data(), bodies.torque.data(), share.bodies);
     const load_target out{bodies.force.data(), bodies.torque.data(), share.bodies.last,
                           &share.spills};
@@ -72,10 +73,10 @@ class contact_pass {
     if (rows.first < rows.last)
       candidates += pair_list.row_begin(rows.last) - pair_list.row_begin(rows.first);
     touching += evaluate_pairs<Commit>(rows, out, share.pair_violation, lane, step, bodies,
-                                       pair_list, pairs, ledger);
+                                       shares, pair_list, pairs, ledger);
     walls.for_each_set([&](auto& set) {
       candidates += evaluate_walls<Commit>(set, share.elements, out, share.wall_violation, lane,
-                                           step, bodies, pairs, ledger, touching);
+                                           step, bodies, shares, pairs, ledger, touching);
     });
     return static_cast<double>(candidates) + Share::touching_work * static_cast<double>(touching);
   }
@@ -84,11 +85,11 @@ class contact_pass {
   /// contact at the current positions and velocities (body_j is contact_record::wall for a
   /// wall), without changing any history.
   template <class Bodies, class PairList, class Walls, class F>
-  void visit_touching(const Bodies& bodies, const PairList& pair_list, const Walls& walls,
-                      const pair_table_type& pairs, F&& f) const {
+  void visit_touching(const Bodies& bodies, const rolling_shares& shares, const PairList& pair_list,
+                      const Walls& walls, const pair_table_type& pairs, F&& f) const {
     const index_range rows{0, static_cast<std::uint32_t>(pair_list.rows())};
     walk_pairs(
-        bodies, pair_list, pairs, rows, nullptr, [](std::uint32_t) {},
+        bodies, shares, pair_list, pairs, rows, nullptr, [](std::uint32_t) {},
         [&](std::uint32_t slot, const contact_frame& frame, const levers_type& levers,
             const pair_entry& p, std::uint32_t bi, std::uint32_t bj, vec3&, vec3&) {
           f(frame, p, pair_list.history(slot), bodies.position[bi] + levers.arm_i(), bi, bj);
@@ -97,7 +98,7 @@ class contact_pass {
     walls.for_each_set([&](const auto& set) {
       for (std::size_t w = 0; w < set.walls.size(); ++w) {
         walk_wall<false>(
-            bodies, set, w, {0, static_cast<std::uint32_t>(set.candidates[w].size())}, nullptr,
+            bodies, shares, set, w, {0, static_cast<std::uint32_t>(set.candidates[w].size())}, nullptr,
             [](const history_type&) {},
             [&](const history_type& history, const contact_frame& frame, const wall_point& where,
                 std::uint32_t b) {
@@ -151,8 +152,8 @@ class contact_pass {
   /// row into locals: the compiler then keeps it in registers across the row, which it does not
   /// for the same values gathered in a struct (measured: 2 % more instructions per step).
   template <class Bodies, class PairList, class Apart, class Touching, class RowDone>
-  void walk_pairs(const Bodies& bodies, PairList& pair_list, const pair_table_type& pairs,
-                  index_range rows, overlap_violation* violation, Apart&& apart,
+  void walk_pairs(const Bodies& bodies, const rolling_shares& shares, PairList& pair_list,
+                  const pair_table_type& pairs, index_range rows, overlap_violation* violation, Apart&& apart,
                   Touching&& touching, RowDone&& row_done) const noexcept {
     const auto& x = bodies.element_positions();
     const auto& r = bodies.element_radii();
@@ -169,7 +170,7 @@ class contact_pass {
         drift_wi = drift[bi].angular_velocity;
       }
       const double ri = r[ei], inv_mi = bodies.inverse_mass[bi];
-      const double inv_ii = bodies.rolling_inverse_inertia(bi);
+      [[maybe_unused]] const double share_i = rolling_share(shares, bi);
       const pair_entry* pairs_of_i = pairs.row(bodies.material[bi]);
       vec3 force_i = vec3::Zero(), torque_i = vec3::Zero();
       for (std::uint32_t slot = begin; slot < end; ++slot) {
@@ -208,9 +209,11 @@ class contact_pass {
                             wj,
                             vec3{},
                             vec3{},
-                            inv_ii + bodies.rolling_inverse_inertia(bj),
+                            0.0,
                             0.0,
                             0.0};
+        if constexpr (rolling::uses_contact_counts<Rolling>)
+          frame.shared_inverse_inertia = 2 * std::max(share_i, shares[bj]);
         if constexpr (rolling::uses_arm_lengths<Rolling>)
           std::tie(frame.arm_length_i, frame.arm_length_j) = levers.arm_lengths();
         if constexpr (SeparateDrift) {
@@ -231,11 +234,12 @@ class contact_pass {
   /// body), which may return the contact's force on the element. A mesh's candidates may have
   /// several contacts each (walk_mesh); with Record a mesh keeps which contact is which.
   template <bool Record, class Bodies, class Set, class Apart, class Touching>
-  void walk_wall(const Bodies& bodies, Set& set, std::size_t w, index_range own,
-                 overlap_violation* violation, Apart&& apart, Touching&& touching) const noexcept {
+  void walk_wall(const Bodies& bodies, const rolling_shares& shares, Set& set, std::size_t w,
+                 index_range own, overlap_violation* violation, Apart&& apart,
+                 Touching&& touching) const noexcept {
     using kind = typename std::remove_const_t<Set>::kind;
     if constexpr (std::is_same_v<kind, wall::mesh>) {
-      walk_mesh<Record>(bodies, set, w, own, violation, apart, touching);
+      walk_mesh<Record>(bodies, shares, set, w, own, violation, apart, touching);
     } else {
       const auto& x = bodies.element_positions();
       const auto& r = bodies.element_radii();
@@ -251,8 +255,8 @@ class contact_pass {
           apart(candidates.history(k));
           continue;
         }
-        touch_wall(bodies, surface, e, -nearest.normal, overlap, violation, candidates.history(k),
-                   touching);
+        touch_wall(bodies, shares, surface, e, -nearest.normal, overlap, violation,
+                   candidates.history(k), touching);
       }
     }
   }
@@ -281,9 +285,9 @@ class contact_pass {
   /// `surface` with overlap `overlap`, n the unit normal from the element into the wall. Returns
   /// what touching does.
   template <class Bodies, class Wall, class History, class Touching>
-  decltype(auto) touch_wall(const Bodies& bodies, const surface_motion<Wall>& surface,
-                            std::uint32_t e, const vec3& n, double overlap,
-                            overlap_violation* violation, History& history,
+  decltype(auto) touch_wall(const Bodies& bodies, const rolling_shares& shares,
+                            const surface_motion<Wall>& surface, std::uint32_t e, const vec3& n,
+                            double overlap, overlap_violation* violation, History& history,
                             Touching&& touching) const noexcept {
     const auto& x = bodies.element_positions();
     const auto& r = bodies.element_radii();
@@ -304,9 +308,10 @@ class contact_pass {
                         wall_spin,
                         vec3{},
                         wall_spin,
-                        bodies.rolling_inverse_inertia(b),
+                        0.0,
                         0.0,
                         0.0};
+    if constexpr (rolling::uses_contact_counts<Rolling>) frame.shared_inverse_inertia = shares[b];
     if constexpr (rolling::uses_arm_lengths<Rolling>) frame.arm_length_i = arm.norm();
     if constexpr (SeparateDrift) {
       const state::drift_motion* drift = drift_of(bodies);
@@ -322,8 +327,9 @@ class contact_pass {
   /// onto the next triangle keeps its history; with Record the slots learn this evaluation's
   /// contacts and their forces on the wall.
   template <bool Record, class Bodies, class Set, class Apart, class Touching>
-  void walk_mesh(const Bodies& bodies, Set& set, std::size_t w, index_range own,
-                 overlap_violation* violation, Apart&& apart, Touching&& touching) const noexcept {
+  void walk_mesh(const Bodies& bodies, const rolling_shares& shares, Set& set, std::size_t w,
+                 index_range own, overlap_violation* violation, Apart&& apart,
+                 Touching&& touching) const noexcept {
     using list_type = std::remove_cvref_t<decltype(set.candidates[w])>;
     constexpr std::size_t slots = list_type::slot_count, examined = 16;
     const auto& x = bodies.element_positions();
@@ -352,18 +358,28 @@ class contact_pass {
         if constexpr (Record) {
           if (choice[i].fresh) apart(s.history);  // a new contact starts from no history
           s.force =
-              -touch_wall(bodies, surface, e, -normal[i], overlap, violation, s.history, touching);
+              -touch_wall(bodies, shares, surface, e, -normal[i], overlap, violation, s.history,
+                          touching);
           s.normal = normal[i];
           s.triangle = touch[i].triangle;
           s.active = true;
         } else if (!choice[i].fresh) {
-          touch_wall(bodies, surface, e, -normal[i], overlap, violation, s.history, touching);
+          touch_wall(bodies, shares, surface, e, -normal[i], overlap, violation, s.history,
+                     touching);
         } else {
           history_type fresh{};
-          touch_wall(bodies, surface, e, -normal[i], overlap, violation, fresh, touching);
+          touch_wall(bodies, shares, surface, e, -normal[i], overlap, violation, fresh, touching);
         }
       }
     }
+  }
+
+  /// Body b's rolling share, read only for rolling models that use it.
+  static double rolling_share(const rolling_shares& shares, std::uint32_t b) noexcept {
+    if constexpr (rolling::uses_contact_counts<Rolling>)
+      return shares[b];
+    else
+      return 0;
   }
 
   void note_overlap(overlap_violation& v, std::uint32_t i, std::uint32_t j, double overlap,
@@ -376,11 +392,12 @@ class contact_pass {
   PEBBLE_HOT std::uint64_t evaluate_pairs(index_range rows, load_target out,
                                           overlap_violation& violation,
                                           [[maybe_unused]] unsigned lane, load_step step,
-                                          const Bodies& bodies, PairList& pair_list,
-                                          const pair_table_type& pairs, Ledger& ledger) const {
+                                          const Bodies& bodies, const rolling_shares& shares,
+                                          PairList& pair_list, const pair_table_type& pairs,
+                                          Ledger& ledger) const {
     std::uint64_t touching = 0;  // a local: kept in a register through the loop
     walk_pairs(
-        bodies, pair_list, pairs, rows, &violation,
+        bodies, shares, pair_list, pairs, rows, &violation,
         [&](std::uint32_t slot) {
           if constexpr (Commit) pair_list.history(slot) = history_type{};
         },
@@ -414,15 +431,16 @@ class contact_pass {
   PEBBLE_HOT std::uint64_t evaluate_walls(Set& set, index_range elements, const load_target& out,
                                           overlap_violation& violation,
                                           [[maybe_unused]] unsigned lane, load_step step,
-                                          const Bodies& bodies, const pair_table_type& pairs,
-                                          Ledger& ledger, std::uint64_t& touching) const {
+                                          const Bodies& bodies, const rolling_shares& shares,
+                                          const pair_table_type& pairs, Ledger& ledger,
+                                          std::uint64_t& touching) const {
     std::uint64_t candidates = 0;
     for (std::size_t w = 0; w < set.walls.size(); ++w) {
       wall_load on_wall;
       const index_range within = set.candidates[w].within(elements);
       candidates += within.last - within.first;
       walk_wall<Commit>(
-          bodies, set, w, within, &violation,
+          bodies, shares, set, w, within, &violation,
           [&](history_type& history) {
             if constexpr (Commit) history = history_type{};
           },
