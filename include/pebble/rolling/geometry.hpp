@@ -8,11 +8,11 @@
 namespace pebble::rolling {
 
 struct geometry {
-  vec3 normal;                 ///< unit vector from i towards j
-  vec3 angular_velocity_i;     ///< w_i [rad/s]
-  vec3 angular_velocity_j;     ///< w_j, a wall's own rotation for a wall contact [rad/s]
-  double normal_force;         ///< F_n >= 0 after the clamp [N]
-  double effective_radius;     ///< R* of the element spheres [m]
+  vec3 normal;              ///< unit vector from i towards j
+  vec3 angular_velocity_i;  ///< w_i [rad/s]
+  vec3 angular_velocity_j;  ///< w_j, a wall's own rotation for a wall contact [rad/s]
+  double normal_force;      ///< F_n >= 0 after the clamp [N]
+  double effective_radius;  ///< R* of the element spheres [m]
   /// How fast this contact's torque may be taken to change the spin it brakes, its bodies'
   /// other contacts counted: 2 max(z_i / I_i, z_j / I_j), z_i / I_i for a wall, z a body's
   /// contact candidates and I its moment of inertia about the rolling axis

@@ -72,8 +72,8 @@ class contact_pass {
     std::uint64_t candidates = 0, touching = 0;
     if (rows.first < rows.last)
       candidates += pair_list.row_begin(rows.last) - pair_list.row_begin(rows.first);
-    touching += evaluate_pairs<Commit>(rows, out, share.pair_violation, lane, step, bodies,
-                                       shares, pair_list, pairs, ledger);
+    touching += evaluate_pairs<Commit>(rows, out, share.pair_violation, lane, step, bodies, shares,
+                                       pair_list, pairs, ledger);
     walls.for_each_set([&](auto& set) {
       candidates += evaluate_walls<Commit>(set, share.elements, out, share.wall_violation, lane,
                                            step, bodies, shares, pairs, ledger, touching);
@@ -98,8 +98,8 @@ class contact_pass {
     walls.for_each_set([&](const auto& set) {
       for (std::size_t w = 0; w < set.walls.size(); ++w) {
         walk_wall<false>(
-            bodies, shares, set, w, {0, static_cast<std::uint32_t>(set.candidates[w].size())}, nullptr,
-            [](const history_type&) {},
+            bodies, shares, set, w, {0, static_cast<std::uint32_t>(set.candidates[w].size())},
+            nullptr, [](const history_type&) {},
             [&](const history_type& history, const contact_frame& frame, const wall_point& where,
                 std::uint32_t b) {
               f(frame, pairs(bodies.material[b], set.material[w]), history, where.point, b,
@@ -153,8 +153,8 @@ class contact_pass {
   /// for the same values gathered in a struct (measured: 2 % more instructions per step).
   template <class Bodies, class PairList, class Apart, class Touching, class RowDone>
   void walk_pairs(const Bodies& bodies, const rolling_shares& shares, PairList& pair_list,
-                  const pair_table_type& pairs, index_range rows, overlap_violation* violation, Apart&& apart,
-                  Touching&& touching, RowDone&& row_done) const noexcept {
+                  const pair_table_type& pairs, index_range rows, overlap_violation* violation,
+                  Apart&& apart, Touching&& touching, RowDone&& row_done) const noexcept {
     const auto& x = bodies.element_positions();
     const auto& r = bodies.element_radii();
     [[maybe_unused]] const state::drift_motion* drift = drift_of(bodies);
@@ -298,18 +298,10 @@ class contact_pass {
     const vec3 wall_velocity = surface.velocity_at(point);
     const vec3& wall_spin = surface.spin;
     const vec3& wb = bodies.angular_velocity[b];
-    contact_frame frame{n,
-                        overlap,
-                        bodies.velocity[b] + wb.cross(arm) - wall_velocity,
-                        vec3{},
-                        r[e],
-                        bodies.mass(b),
-                        wb,
-                        wall_spin,
-                        vec3{},
-                        wall_spin,
-                        0.0,
-                        0.0,
+    contact_frame frame{n,         overlap,   bodies.velocity[b] + wb.cross(arm) - wall_velocity,
+                        vec3{},    r[e],      bodies.mass(b),
+                        wb,        wall_spin, vec3{},
+                        wall_spin, 0.0,       0.0,
                         0.0};
     if constexpr (rolling::uses_contact_counts<Rolling>) frame.shared_inverse_inertia = shares[b];
     if constexpr (rolling::uses_arm_lengths<Rolling>) frame.arm_length_i = arm.norm();
@@ -357,9 +349,8 @@ class contact_pass {
         auto& s = slot[choice[i].slot];
         if constexpr (Record) {
           if (choice[i].fresh) apart(s.history);  // a new contact starts from no history
-          s.force =
-              -touch_wall(bodies, shares, surface, e, -normal[i], overlap, violation, s.history,
-                          touching);
+          s.force = -touch_wall(bodies, shares, surface, e, -normal[i], overlap, violation,
+                                s.history, touching);
           s.normal = normal[i];
           s.triangle = touch[i].triangle;
           s.active = true;
