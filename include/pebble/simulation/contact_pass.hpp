@@ -298,11 +298,19 @@ class contact_pass {
     const vec3 wall_velocity = surface.velocity_at(point);
     const vec3& wall_spin = surface.spin;
     const vec3& wb = bodies.angular_velocity[b];
-    contact_frame frame{n,         overlap,   bodies.velocity[b] + wb.cross(arm) - wall_velocity,
-                        vec3{},    r[e],      bodies.mass(b),
-                        wb,        wall_spin, vec3{},
-                        wall_spin, 0.0,       0.0,
-                        0.0};
+    contact_frame frame{.normal = n,
+                        .overlap = overlap,
+                        .relative_velocity = bodies.velocity[b] + wb.cross(arm) - wall_velocity,
+                        .drift_velocity = vec3{},
+                        .effective_radius = r[e],
+                        .effective_mass = bodies.mass(b),
+                        .angular_velocity_i = wb,
+                        .angular_velocity_j = wall_spin,
+                        .drift_angular_velocity_i = vec3{},
+                        .drift_angular_velocity_j = wall_spin,
+                        .shared_inverse_inertia = 0.0,
+                        .arm_length_i = 0.0,
+                        .arm_length_j = 0.0};
     if constexpr (rolling::uses_contact_counts<Rolling>) frame.shared_inverse_inertia = shares[b];
     if constexpr (rolling::uses_arm_lengths<Rolling>) frame.arm_length_i = arm.norm();
     if constexpr (SeparateDrift) {
