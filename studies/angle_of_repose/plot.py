@@ -201,7 +201,8 @@ def calibration(out, png):
         if len(angles) > 1:
             mean, error = statistics.mean(angles), sd_of_mean(angles)
             ax.axhspan(mean - error, mean + error, color="0.5", alpha=0.2)
-            ax.text(0.02, mean, f"{path.stem} {mean:.1f}", fontsize=7, va="bottom",
+            # side by side: two clumps of nearly one angle would print over each other
+            ax.text(0.02 + 0.15 * k, mean, f"{path.stem} {mean:.1f}", fontsize=7, va="bottom",
                     transform=ax.get_yaxis_transform())
     finish(fig, ax, "particle-particle rolling friction eta [mm]", "angle of repose [deg]",
            "Calibration runs (mean of their seeds) and the clumps' bands",
