@@ -55,3 +55,9 @@ pebble_add_benchmark(bench_body_update SOURCES body_update.cpp)
 pebble_add_benchmark(bench_mesh_bed SOURCES mesh_bed.cpp)
 target_include_directories(bench_mesh_bed PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(bench_mesh_bed PRIVATE PEBBLE_BENCH_CACHE_DIR="${PEBBLE_BENCH_CACHE_DIR}")
+
+# The machine's memory bandwidth and peak double-precision rate (docs/benchmarks.md): once as
+# the portable build targets the machine, once for this machine's own instructions.
+pebble_add_benchmark(bench_machine_limits SOURCES machine_limits.cpp)
+pebble_add_benchmark(bench_machine_limits_native SOURCES machine_limits.cpp)
+target_compile_options(bench_machine_limits_native PRIVATE -march=native)

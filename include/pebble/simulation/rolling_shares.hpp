@@ -19,22 +19,22 @@ class rolling_shares {
   /// Counts the candidates of the lists just built; O(candidates), once per build.
   template <class Bodies, class PairList, class Walls>
   void count(const Bodies& bodies, const PairList& pair_list, const Walls& walls) {
-    contacts_.assign(bodies.size(), 0);
+    // z_b is counted into share_ itself (exact in a double) and then scaled by 1/I_b.
+    share_.assign(bodies.size(), 0.0);
     for (std::uint32_t ei = 0; ei < pair_list.rows(); ++ei) {
       const std::uint32_t begin = pair_list.row_begin(ei), end = pair_list.row_end(ei);
       if (begin == end) continue;
-      contacts_[bodies.body_of(ei)] += end - begin;
+      share_[bodies.body_of(ei)] += end - begin;
       for (std::uint32_t slot = begin; slot < end; ++slot)
-        ++contacts_[bodies.body_of(pair_list.neighbor(slot))];
+        share_[bodies.body_of(pair_list.neighbor(slot))] += 1.0;
     }
     walls.for_each_set([&](const auto& set) {
       for (const auto& candidates : set.candidates)
         for (std::size_t k = 0; k < candidates.size(); ++k)
-          contacts_[bodies.body_of(candidates.element(k))] += contacts_per_candidate(candidates, k);
+          share_[bodies.body_of(candidates.element(k))] += contacts_per_candidate(candidates, k);
     });
-    share_.resize(bodies.size());
     for (std::uint32_t b = 0; b < bodies.size(); ++b)
-      share_[b] = contacts_[b] * bodies.rolling_inverse_inertia(b);
+      share_[b] *= bodies.rolling_inverse_inertia(b);
   }
 
   /// s_b = z_b / I_b [1/(kg m^2)].
@@ -52,7 +52,6 @@ class rolling_shares {
     }
   }
 
-  std::vector<std::uint32_t> contacts_;  ///< z_b, kept to reuse its storage
   std::vector<double> share_;
 };
 
