@@ -61,3 +61,21 @@ target_compile_definitions(bench_mesh_bed PRIVATE PEBBLE_BENCH_CACHE_DIR="${PEBB
 pebble_add_benchmark(bench_machine_limits SOURCES machine_limits.cpp)
 pebble_add_benchmark(bench_machine_limits_native SOURCES machine_limits.cpp)
 target_compile_options(bench_machine_limits_native PRIVATE -march=native)
+
+# The SIMD layers compared on a contact's arithmetic (docs/benchmarks.md): portable, x86-64-v3
+# (AVX2, FMA) and this machine's own instructions.
+# xsimd is header-only; Debian's CMake target names xtl as a dependency, which is not needed
+# (nor installed) for it, so only its headers are looked up.
+find_path(PEBBLE_XSIMD_INCLUDE xsimd/xsimd.hpp REQUIRED)
+foreach(arch portable x86-64-v3 native)
+  pebble_add_benchmark(bench_lane_layers_${arch} SOURCES lane_layers.cpp)
+  target_include_directories(bench_lane_layers_${arch} SYSTEM PRIVATE ${PEBBLE_XSIMD_INCLUDE})
+  if(NOT arch STREQUAL "portable")
+    target_compile_options(bench_lane_layers_${arch} PRIVATE -march=${arch})
+  endif()
+  if(arch STREQUAL "native")
+    # GCC 12 flags _mm512_undefined_pd() in its own AVX-512 header as maybe uninitialised
+    # when inlined into the layers' code; the value is meant to be undefined.
+    target_compile_options(bench_lane_layers_${arch} PRIVATE -Wno-maybe-uninitialized)
+  endif()
+endforeach()

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian packages pebble's build, tests, benchmarks and examples need, if missing.
 set -euo pipefail
-packages=(cmake g++ make libeigen3-dev libboost-dev doctest-dev libbenchmark-dev ccache)
+packages=(cmake g++ make libeigen3-dev libboost-dev doctest-dev libbenchmark-dev libxsimd-dev ccache)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
