@@ -79,3 +79,8 @@ foreach(arch portable x86-64-v3 native)
     target_compile_options(bench_lane_layers_${arch} PRIVATE -Wno-maybe-uninitialized)
   endif()
 endforeach()
+
+# What a bounding-sphere test of body pairs could skip in the settled clump beds.
+pebble_add_benchmark(bench_clump_candidates SOURCES clump_candidates.cpp)
+target_include_directories(bench_clump_candidates PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(bench_clump_candidates PRIVATE PEBBLE_BENCH_CACHE_DIR="${PEBBLE_BENCH_CACHE_DIR}")
