@@ -59,6 +59,7 @@ target_compile_definitions(bench_mesh_bed PRIVATE PEBBLE_BENCH_CACHE_DIR="${PEBB
 # The machine's memory bandwidth and peak double-precision rate (docs/benchmarks.md): once as
 # the portable build targets the machine, once for this machine's own instructions.
 pebble_add_benchmark(bench_machine_limits SOURCES machine_limits.cpp)
+target_compile_options(bench_machine_limits PRIVATE -march=x86-64)
 pebble_add_benchmark(bench_machine_limits_native SOURCES machine_limits.cpp)
 target_compile_options(bench_machine_limits_native PRIVATE -march=native)
 
@@ -70,12 +71,14 @@ find_path(PEBBLE_XSIMD_INCLUDE xsimd/xsimd.hpp REQUIRED)
 foreach(arch portable x86-64-v3 native)
   pebble_add_benchmark(bench_lane_layers_${arch} SOURCES lane_layers.cpp)
   target_include_directories(bench_lane_layers_${arch} SYSTEM PRIVATE ${PEBBLE_XSIMD_INCLUDE})
-  if(NOT arch STREQUAL "portable")
+  # each variant names its -march, whatever PEBBLE_ARCH says (x86-64: the portable default)
+  if(arch STREQUAL "portable")
+    target_compile_options(bench_lane_layers_${arch} PRIVATE -march=x86-64)
+  else()
     target_compile_options(bench_lane_layers_${arch} PRIVATE -march=${arch})
   endif()
   if(arch STREQUAL "native")
-    # GCC 12 flags _mm512_undefined_pd() in its own AVX-512 header as maybe uninitialised
-    # when inlined into the layers' code; the value is meant to be undefined.
+    # as pebble_strict_warnings does for PEBBLE_ARCH: GCC 12's AVX-512 headers
     target_compile_options(bench_lane_layers_${arch} PRIVATE -Wno-maybe-uninitialized)
   endif()
 endforeach()

@@ -5,9 +5,26 @@ if(PEBBLE_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   set(CMAKE_CXX_COMPILER_LAUNCHER "${PEBBLE_CCACHE}")
 endif()
 
+# The instruction set of pebble's own programs: empty for the compiler's default (x86-64 with
+# SSE2, runs on any x86-64 machine), or a -march value: x86-64-v2, x86-64-v3 (AVX2 and FMA),
+# x86-64-v4 (AVX-512) or native (the building machine's own, not portable to older ones). Host
+# projects choose theirs with their own flags: pebble is header-only and its target carries
+# none (docs/benchmarks.md gives what each choice gains).
+set(PEBBLE_ARCH "" CACHE STRING "-march of pebble's tests, benchmarks, examples and studies")
+if(PEBBLE_ARCH)
+  add_compile_options(-march=${PEBBLE_ARCH})
+endif()
+
 function(pebble_strict_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
                                            -Wno-sign-conversion -Werror)
+  if(PEBBLE_ARCH AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND
+     CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    # GCC 12 reports _mm512_undefined_pd() and its kin in its own AVX-512 headers as maybe
+    # uninitialised once they are inlined into Eigen's code; those values are meant to be
+    # undefined.
+    target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized)
+  endif()
 endfunction()
 
 # The optimisation of the test executables, after the build type's. The suite checks results,

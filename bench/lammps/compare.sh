@@ -6,6 +6,8 @@
 # one thread, LAMMPS one rank, pebble two threads, LAMMPS two ranks), whose median ratios do not
 # depend on how fast this shared machine happens to be during one block of runs.
 #   bash bench/lammps/compare.sh [steps] [seeds] [shapes] [rounds]
+# PEBBLE_ARCH=native (or x86-64-v3, ...) in the environment builds pebble for that instruction
+# set (cmake/pebble_helpers.cmake); empty, the portable default.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 steps=${1:-20000}
@@ -17,7 +19,7 @@ bash scripts/install_deps.sh
 if ! command -v lmp >/dev/null; then
   apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq lammps
 fi
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DPEBBLE_BUILD_BENCHMARKS=ON >/dev/null
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DPEBBLE_BUILD_BENCHMARKS=ON -DPEBBLE_ARCH="${PEBBLE_ARCH:-}" >/dev/null
 cmake --build build -j "$(nproc)" --target bench_lammps_scene
 mkdir -p "$work"
 mpi=(mpirun --allow-run-as-root --oversubscribe)
