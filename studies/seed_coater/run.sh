@@ -4,7 +4,7 @@
 #   bash studies/seed_coater/run.sh [study options]
 # With no options (or --resume alone): every sphere case and the 5-sphere clumps with three
 # seeds each, 4 s of process time measured from 1 s, and the 10-, 15- and 20-sphere clumps with
-# one seed each, 2 s measured from 1 s; two runs at a time (one thread each), about 80 minutes
+# three seeds each, 2 s measured from 1 s; two runs at a time (one thread each), about 2.5 hours
 # on two cores
 # (docs/studies/seed_coater.md); --resume continues after an interruption (Ctrl-C writes a
 # checkpoint) and keeps the finished runs. Other options run one stream with them, e.g.
@@ -20,9 +20,9 @@ if [ $# -eq 0 ] || [ "$*" = "--resume" ]; then
   # clumps in the other (plot.py collects the runs of both).
   ( "$study" --case spheres-0.01,spheres-0.05,spheres-0.1,spheres-0.2,spheres-0.3 \
       --repetitions 3 --out "$out" "$@"
-    "$study" --case clumps-20 --time 2 --out "$out" "$@" ) &
+    "$study" --case clumps-20 --time 2 --repetitions 3 --out "$out" "$@" ) &
   ( "$study" --case clumps-5 --repetitions 3 --out "$out" "$@"
-    "$study" --case clumps-10,clumps-15 --time 2 --out "$out" "$@" ) &
+    "$study" --case clumps-10,clumps-15 --time 2 --repetitions 3 --out "$out" "$@" ) &
   wait
 else
   "$study" --repetitions 3 --out "$out" "$@"
