@@ -132,7 +132,6 @@ void hertz_mindlin_lanes(contacts& c, std::size_t k) {
 template <class Number>
 void run(benchmark::State& state) {
   contacts c(static_cast<std::size_t>(state.range(0)));
-  const std::vector<double> spring0 = c.spring[0], spring1 = c.spring[1], spring2 = c.spring[2];
   for (auto _ : state) {
     for (std::size_t k = 0; k + lanes_of<Number>::width <= c.size; k += lanes_of<Number>::width)
       hertz_mindlin_lanes<Number>(c, k);
