@@ -12,6 +12,18 @@ foreach(law hookean hertz_mindlin)
   endforeach()
 endforeach()
 
+# The vector path against the scalar path (laws/lanes.cpp): per contact law for spheres, per
+# clump shape with Hertz-Mindlin. xsimd carries the lanes (scripts/install_deps.sh installs it).
+find_path(PEBBLE_XSIMD_INCLUDE xsimd/xsimd.hpp REQUIRED)
+foreach(law hookean hertz_mindlin)
+  pebble_add_test(test_lanes_${law} SOURCES laws/lanes.cpp LABELS laws)
+  target_compile_definitions(test_lanes_${law} PRIVATE PEBBLE_TEST_CONTACT=${law})
+endforeach()
+foreach(shape axisymmetric_clump clump)
+  pebble_add_test(test_lanes_${shape} SOURCES laws/lanes.cpp LABELS laws)
+  target_compile_definitions(test_lanes_${shape} PRIVATE PEBBLE_TEST_SHAPE=${shape})
+endforeach()
+
 pebble_add_test(test_normal_impact SOURCES verification/normal_impact.cpp LABELS verification)
 pebble_add_test(test_oblique_impact SOURCES verification/oblique_impact.cpp LABELS verification)
 pebble_add_test(test_rolling SOURCES verification/rolling.cpp LABELS verification)

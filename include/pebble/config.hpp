@@ -31,6 +31,10 @@ struct defaults {
   using walls = ::pebble::walls<>;
   /// Record the work of each force mechanism (costs a pass over the contacts per kick).
   static constexpr bool energy_ledger = false;
+  /// Evaluate the element-element contacts a batch at a time, one contact per lane of the
+  /// widest double registers the build targets (core/lanes.hpp, simulation/pair_lanes.hpp;
+  /// needs xsimd). The loads are those of the scalar path (docs/benchmarks.md measures both).
+  static constexpr bool vector_contacts = false;
 };
 
 }  // namespace pebble

@@ -67,6 +67,7 @@ class simulation {
   using history_type = contact_history<contact_law, rolling_model>;
   using rotation_scheme = typename Config::rotation;
   static constexpr bool has_energy_ledger = Config::energy_ledger;
+  static constexpr bool vector_contacts = Config::vector_contacts;
   static constexpr bool keeps_previous_loads = integrator::keeps_previous_loads;
 
   using bodies_type = state::body_store<shape_type, rotation_scheme, keeps_previous_loads>;
@@ -671,7 +672,8 @@ class simulation {
   using work_split_type = detail::work_split<advance_report>;
   using ledger_type = detail::ledger_recorder<has_energy_ledger>;
   using contact_pass_type =
-      detail::contact_pass<contact_law, rolling_model, shape_type::single_element, separate_drift>;
+      detail::contact_pass<contact_law, rolling_model, shape_type::single_element, separate_drift,
+                           vector_contacts>;
 
   template <class Policy>
   static const Policy& validated(const Policy& p) {

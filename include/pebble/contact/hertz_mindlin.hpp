@@ -9,7 +9,6 @@
 #include <pebble/core/effective_moduli.hpp>
 #include <pebble/core/materials.hpp>
 
-#include <algorithm>
 #include <cmath>
 #include <string_view>
 
@@ -63,21 +62,22 @@ struct hertz_mindlin {
   /// (fully plastic: c_n = m* / (2 dt));
   /// F_t = -S_t xi - tangential_damping sqrt(S_t m*) v_t, capped at mu_s F_n;
   /// S_n = 2 E* sqrt(R* delta), S_t = 8 G* sqrt(R* delta); dt is the time step.
-  force evaluate(const geometry& g, const coefficients& c, history_type& spring,
-                 double dt) const noexcept {
-    const double contact_radius = std::sqrt(g.effective_radius * g.overlap);  // a = sqrt(R* delta)
-    const double normal_stiffness = 2 * c.effective_young * contact_radius;
-    const double tangential_stiffness = 8 * c.effective_shear * contact_radius;
-    const double elastic = 2.0 / 3.0 * normal_stiffness * g.overlap;
-    const double normal_root = std::sqrt(normal_stiffness * g.effective_mass);
-    const double normal_dashpot =
-        c.plastic ? g.effective_mass * (0.5 / dt) : c.normal_damping * normal_root;
-    const double normal = std::max(0.0, elastic + normal_dashpot * g.normal_speed);
+  template <class T>
+  basic_force<T> evaluate(const basic_geometry<T>& g, const coefficients& c,
+                          basic_tangential_spring<T>& spring, double dt) const noexcept {
+    const T contact_radius = lane::sqrt(g.effective_radius * g.overlap);  // a = sqrt(R* delta)
+    const T normal_stiffness = 2 * c.effective_young * contact_radius;
+    const T tangential_stiffness = 8 * c.effective_shear * contact_radius;
+    const T elastic = 2.0 / 3.0 * normal_stiffness * g.overlap;
+    const T normal_root = lane::sqrt(normal_stiffness * g.effective_mass);
+    const T normal_dashpot =
+        c.plastic ? T(g.effective_mass * (0.5 / dt)) : T(c.normal_damping * normal_root);
+    const T normal = lane::max(T(0.0), elastic + normal_dashpot * g.normal_speed);
     // sqrt(S_t m*) = sqrt(S_n m*) sqrt(4 G*/E*): one square root fewer per contact.
-    const vec3 tangential_viscous =
+    const vec3_of<T> tangential_viscous =
         -c.tangential_damping * (2 * c.shear_young_root * normal_root) * g.tangential_velocity;
-    const vec3 tangential = detail::spring_force(spring, g, tangential_stiffness,
-                                                 tangential_viscous, c.friction * normal);
+    const vec3_of<T> tangential = detail::spring_force<T>(
+        spring, g, tangential_stiffness, tangential_viscous, T(c.friction * normal));
     return {normal, elastic, tangential};
   }
 

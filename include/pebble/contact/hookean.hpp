@@ -9,11 +9,21 @@
 #include <pebble/core/error.hpp>
 #include <pebble/core/materials.hpp>
 
-#include <algorithm>
 #include <cmath>
 #include <string_view>
 
 namespace pebble::contact {
+
+/// Per contact of contact::hookean: the tangential spring, and k_n once derived from
+/// design_speed. k_n depends only on the two bodies (R*, m*, E*), so it is computed at first
+/// touch rather than with a pow() every step.
+template <class T>
+struct hookean_history {
+  basic_tangential_spring<T> spring;
+  T normal_stiffness = T(0.0);
+
+  void mirror() noexcept { spring.mirror(); }  // k_n is symmetric in i and j
+};
 
 /// Give either normal_stiffness (one k_n for every pair) or design_speed (k_n per contact from
 /// the materials, so that an impact at that speed has the Hertz peak overlap).
@@ -25,15 +35,7 @@ struct hookean {
   /// How the normal dashpot follows from the restitution (default: achieved as requested).
   damping_rule damping = damping_rule::achieved_restitution;
 
-  /// Per contact: the tangential spring, and k_n once derived from design_speed. k_n depends
-  /// only on the two bodies (R*, m*, E*), so it is computed at first touch rather than with a
-  /// pow() every step.
-  struct history_type {
-    tangential_spring spring;
-    double normal_stiffness = 0;
-
-    void mirror() noexcept { spring.mirror(); }  // k_n is symmetric in i and j
-  };
+  using history_type = hookean_history<double>;
   static constexpr std::string_view name = "hookean";
 
   /// Per material pair, computed once.
@@ -73,29 +75,34 @@ struct hookean {
   }
 
   /// k_n, either given or 16/15 sqrt(R*) E* (15 m* V^2 / (16 sqrt(R*) E*))^(1/5).
-  double stiffness(const geometry& g, const coefficients& c) const noexcept {
-    if (normal_stiffness > 0) return normal_stiffness;
-    const double hertz = std::sqrt(g.effective_radius) * c.effective_young;
-    return 16.0 / 15.0 * hertz *
-           std::pow(15 * g.effective_mass * design_speed * design_speed / (16 * hertz), 0.2);
+  template <class T>
+  T stiffness(const basic_geometry<T>& g, const coefficients& c) const noexcept {
+    if (normal_stiffness > 0) return T(normal_stiffness);
+    const T hertz = lane::sqrt(g.effective_radius) * c.effective_young;
+    const T ratio = 15.0 * g.effective_mass * design_speed * design_speed / (16.0 * hertz);
+    return 16.0 / 15.0 * hertz * lane::each(ratio, [](double x) { return std::pow(x, 0.2); });
   }
 
   /// F_n = max(0, k_n delta + c_n v_n), c_n = normal_damping sqrt(m* k_n) (fully plastic:
   /// c_n = m* / (2 dt)); F_t = -k_t xi - tangential_damping sqrt(m* k_t) v_t, capped at
   /// mu_s F_n; dt is the time step.
-  force evaluate(const geometry& g, const coefficients& c, history_type& history,
-                 double dt) const noexcept {
-    if (history.normal_stiffness == 0) history.normal_stiffness = stiffness(g, c);
-    const double kn = history.normal_stiffness;
-    const double kt = tangential_stiffness_ratio * kn;
-    const double elastic = kn * g.overlap;
-    const double normal_dashpot = c.plastic ? g.effective_mass * (0.5 / dt)
-                                            : c.normal_damping * std::sqrt(g.effective_mass * kn);
-    const double normal = std::max(0.0, elastic + normal_dashpot * g.normal_speed);
-    const vec3 tangential_dashpot =
-        -c.tangential_damping * std::sqrt(g.effective_mass * kt) * g.tangential_velocity;
-    const vec3 tangential =
-        detail::spring_force(history.spring, g, kt, tangential_dashpot, c.friction * normal);
+  template <class T>
+  basic_force<T> evaluate(const basic_geometry<T>& g, const coefficients& c,
+                          hookean_history<T>& history, double dt) const noexcept {
+    const auto fresh = history.normal_stiffness == 0.0;
+    if (lane::any(fresh))
+      history.normal_stiffness =
+          lane::choose(fresh, stiffness<T>(g, c), history.normal_stiffness);
+    const T kn = history.normal_stiffness;
+    const T kt = tangential_stiffness_ratio * kn;
+    const T elastic = kn * g.overlap;
+    const T normal_dashpot = c.plastic ? T(g.effective_mass * (0.5 / dt))
+                                       : T(c.normal_damping * lane::sqrt(g.effective_mass * kn));
+    const T normal = lane::max(T(0.0), elastic + normal_dashpot * g.normal_speed);
+    const vec3_of<T> tangential_dashpot =
+        -c.tangential_damping * lane::sqrt(g.effective_mass * kt) * g.tangential_velocity;
+    const vec3_of<T> tangential = detail::spring_force<T>(history.spring, g, kt, tangential_dashpot,
+                                                          T(c.friction * normal));
     return {normal, elastic, tangential};
   }
 

@@ -77,7 +77,7 @@ inline double power(double x, double exponent) noexcept {
 /// 2e-10 (tests/verification/restitution.cpp).
 inline double clamped_restitution(normal_law_form form, double gamma) noexcept {
   if (gamma <= 0) return 1.0;
-  const auto force = [&](double x, double v) {
+  const auto clamped_force = [&](double x, double v) {
     return x >= 0 ? detail::power(x, form.elastic_exponent) +
                         gamma * detail::power(x, form.damping_exponent) * v
                   : 0.0;
@@ -85,19 +85,19 @@ inline double clamped_restitution(normal_law_form form, double gamma) noexcept {
   const double h = std::min(2e-4, 0.05 / gamma);
   double x = 0, v = 1;
   for (long k = 0; k < 100000000; ++k) {
-    const auto acc = [&](double xx, double vv) { return -std::max(0.0, force(xx, vv)); };
+    const auto acc = [&](double xx, double vv) { return -std::max(0.0, clamped_force(xx, vv)); };
     const double k1x = v, k1v = acc(x, v);
     const double k2x = v + 0.5 * h * k1v, k2v = acc(x + 0.5 * h * k1x, v + 0.5 * h * k1v);
     const double k3x = v + 0.5 * h * k2v, k3v = acc(x + 0.5 * h * k2x, v + 0.5 * h * k2v);
     const double k4x = v + h * k3v, k4v = acc(x + h * k3x, v + h * k3v);
     const double xn = x + h / 6 * (k1x + 2 * k2x + 2 * k3x + k4x);
     const double vn = v + h / 6 * (k1v + 2 * k2v + 2 * k3v + k4v);
-    const double fn = xn > 0 ? force(xn, vn) : -1.0;
+    const double fn = xn > 0 ? clamped_force(xn, vn) : -1.0;
     if (vn < 0 && fn <= 0) {
       // The force crossed zero inside this step. With the force f(s) along the step nearly
       // linear there, locate the root by a secant on f, then take v at that point from the
       // cubic Hermite interpolant of v (v' = -max(0, f) is known at both ends).
-      const double f0 = force(x, v);
+      const double f0 = clamped_force(x, v);
       const double s = xn > 0 ? f0 / (f0 - fn) : 1.0;
       const double a0 = -std::max(0.0, f0), a1 = -std::max(0.0, fn);  // a1 = 0: fn <= 0
       const double s2 = s * s, s3 = s2 * s;

@@ -2,6 +2,7 @@
 // Checks a policy bundle requirement by requirement, so that a wrong bundle fails with a
 // sentence naming what is missing rather than with a substitution failure deep in the loops.
 #include <pebble/config.hpp>
+#include <pebble/core/lanes.hpp>
 #include <pebble/contact/concept.hpp>
 #include <pebble/integrate/concept.hpp>
 #include <pebble/rolling/concept.hpp>
@@ -43,6 +44,13 @@ constexpr bool check_config() {
         { Config::energy_ledger } -> std::convertible_to<bool>;
       },
       "the config needs `static constexpr bool energy_ledger` (derive it from pebble::defaults)");
+  static_assert(
+      requires {
+        { Config::vector_contacts } -> std::convertible_to<bool>;
+      },
+      "the config needs `static constexpr bool vector_contacts` (derive it from pebble::defaults)");
+  static_assert(!Config::vector_contacts || PEBBLE_HAS_LANES,
+                "vector_contacts = true needs xsimd (<xsimd/xsimd.hpp>, Debian's libxsimd-dev)");
   static_assert(contact::check_contact_law<typename Config::contact>());
   static_assert(rolling::check_rolling_model<typename Config::rolling>());
   static_assert(shape::check_shape<typename Config::shape>());

@@ -29,16 +29,25 @@ struct edem_standard {
     return friction_coefficients::of(a, b, p);
   }
 
-  torque evaluate(const geometry& g, const coefficients& c, history_type&) const noexcept {
-    torque t;
-    const double wi = g.angular_velocity_i.norm();
-    if (wi > 0) t.on_i = -(c.lever(g.arm_length_i) * g.normal_force / wi) * g.angular_velocity_i;
-    if (g.arm_length_j > 0) {  // zero for a wall
-      const double wj = g.angular_velocity_j.norm();
-      if (wj > 0) t.on_j = -(c.lever(g.arm_length_j) * g.normal_force / wj) * g.angular_velocity_j;
-    }
-    return t;
+  template <class T>
+  basic_torque<T> evaluate(const basic_geometry<T>& g, const coefficients& c,
+                           history_type&) const noexcept {
+    return {resisting(c, g.angular_velocity_i, g.arm_length_i, g.normal_force),
+            resisting(c, g.angular_velocity_j, g.arm_length_j, g.normal_force)};
   }
+
+ private:
+  /// -mu_r l F_n w / |w| for one body: zero while it does not spin, and for a wall (l = 0).
+  template <class T>
+  static vec3_of<T> resisting(const coefficients& c, const vec3_of<T>& w, const T& arm,
+                              const T& normal_force) noexcept {
+    const T speed = w.norm();
+    const auto acts = speed > 0.0 && arm > 0.0;
+    if (!lane::any(acts)) return vec3_of<T>::Zero();
+    const vec3_of<T> t = -(c.lever(arm) * normal_force / speed) * w;
+    return lane::choose(acts, t, vec3_of<T>::Zero());
+  }
+
 };
 
 }  // namespace pebble::rolling

@@ -34,15 +34,20 @@ struct rvd {
     return friction_coefficients::of(a, b, p);
   }
 
-  torque evaluate(const geometry& g, const coefficients& c, history_type&) const noexcept {
-    const vec3 spin = tangential_part(g.angular_velocity_i + g.angular_velocity_j, g.normal);
-    const double speed = spin.norm();
-    if (speed == 0) return {};
-    const vec3 t = -opposing_torque_per_speed(c.lever(g.effective_radius) * g.normal_force, speed,
-                                              g, bounded) *
-                   spin;
+  template <class T>
+  basic_torque<T> evaluate(const basic_geometry<T>& g, const coefficients& c,
+                           history_type&) const noexcept {
+    const vec3_of<T> spin =
+        tangential_part(vec3_of<T>(g.angular_velocity_i + g.angular_velocity_j), g.normal);
+    const T speed = spin.norm();
+    const auto still = speed == 0.0;
+    if (lane::all(still)) return {};
+    const T per_speed =
+        opposing_torque_per_speed(T(c.lever(g.effective_radius) * g.normal_force), speed, g, bounded);
+    const vec3_of<T> t = lane::choose(still, vec3_of<T>::Zero(), vec3_of<T>(-per_speed * spin));
     return {t, t};
   }
+
 };
 
 }  // namespace pebble::rolling

@@ -27,11 +27,14 @@ struct viscous {
     return friction_coefficients::of(a, b, p);
   }
 
-  torque evaluate(const geometry& g, const coefficients& c, history_type&) const noexcept {
-    const vec3 on_i = -c.rolling_friction * g.normal_force * g.effective_radius *
-                      g.effective_radius * relative_rolling_velocity(g);
+  template <class T>
+  basic_torque<T> evaluate(const basic_geometry<T>& g, const coefficients& c,
+                           history_type&) const noexcept {
+    const vec3_of<T> on_i = -c.rolling_friction * g.normal_force * g.effective_radius *
+                            g.effective_radius * relative_rolling_velocity(g);
     return {on_i, -on_i};
   }
+
 };
 
 }  // namespace pebble::rolling

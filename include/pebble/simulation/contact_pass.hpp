@@ -13,7 +13,8 @@
 #include <pebble/detail/wall_load.hpp>
 #include <pebble/observe/energy_ledger.hpp>
 #include <pebble/rolling/geometry.hpp>
-#include <pebble/simulation/contact_levers.hpp>
+#include <pebble/simulation/pair_frame.hpp>
+#include <pebble/simulation/pair_lanes.hpp>
 #include <pebble/simulation/rolling_shares.hpp>
 #include <pebble/simulation/work_split.hpp>
 #include <pebble/state/sphere_bodies.hpp>
@@ -31,7 +32,10 @@ namespace pebble::detail {
 
 /// SingleElement: every body is one sphere (its element centre is its centre). SeparateDrift:
 /// the bodies keep the velocities of the last drift apart from those of the evaluation.
-template <class Contact, class Rolling, bool SingleElement, bool SeparateDrift>
+/// VectorContacts: the element-element contacts of a step are evaluated in lanes
+/// (pair_lanes.hpp); the walls, the ledger's records and the visitors stay scalar.
+template <class Contact, class Rolling, bool SingleElement, bool SeparateDrift,
+          bool VectorContacts = false>
 class contact_pass {
  public:
   using history_type = contact_history<Contact, Rolling>;
@@ -117,7 +121,7 @@ class contact_pass {
   }
 
  private:
-  using levers_type = std::conditional_t<SingleElement, sphere_levers, element_levers>;
+  using levers_type = pair_levers<double, SingleElement>;
 
   /// Where a wall contact acts: the arm from the body's centre to the contact point, the point,
   /// and the wall's velocity there.
@@ -164,11 +168,7 @@ class contact_pass {
       const std::uint32_t bi = bodies.body_of(ei);
       const vec3 xi = x[ei], centre_i = bodies.position[bi];
       const vec3 vi = bodies.velocity[bi], wi = bodies.angular_velocity[bi];
-      [[maybe_unused]] vec3 drift_vi, drift_wi;
-      if constexpr (SeparateDrift) {
-        drift_vi = drift[bi].velocity;
-        drift_wi = drift[bi].angular_velocity;
-      }
+      const vec3 drift_vi = drift_velocity(drift, bi), drift_wi = drift_spin(drift, bi);
       const double ri = r[ei], inv_mi = bodies.inverse_mass[bi];
       [[maybe_unused]] const double share_i = rolling_share(shares, bi);
       const pair_entry* pairs_of_i = pairs.row(bodies.material[bi]);
@@ -183,46 +183,14 @@ class contact_pass {
           continue;
         }
         const std::uint32_t bj = bodies.body_of(ej);
-        const double distance = std::sqrt(distance2);
-        const double overlap = reach - distance;
-        if (violation) note_overlap(*violation, bi, bj, overlap, std::min(ri, rj));
-        // 1/distance, R* = r_i r_j / reach and m* = 1 / (1/m_i + 1/m_j) from one division.
         const double mass_sum = inv_mi + bodies.inverse_mass[bj];
-        const double reciprocal = 1 / (distance * reach * mass_sum);
-        const vec3 n = d * (reach * mass_sum * reciprocal);
-        const levers_type levers = [&]() -> levers_type {
-          if constexpr (SingleElement) {
-            return {n, ri - 0.5 * overlap, rj - 0.5 * overlap};
-          } else {
-            const vec3 arm_i = element_arm(xi, centre_i, ri, overlap, n);
-            return {arm_i, (centre_i + arm_i) - bodies.position[bj]};
-          }
-        }();
-        const vec3& wj = bodies.angular_velocity[bj];
-        contact_frame frame{n,
-                            overlap,
-                            levers.relative_velocity(vi, wi, bodies.velocity[bj], wj),
-                            vec3{},
-                            ri * rj * distance * mass_sum * reciprocal,
-                            distance * reach * reciprocal,
-                            wi,
-                            wj,
-                            vec3{},
-                            vec3{},
-                            0.0,
-                            0.0,
-                            0.0};
-        if constexpr (rolling::uses_contact_counts<Rolling>)
-          frame.shared_inverse_inertia = 2 * std::max(share_i, shares[bj]);
-        if constexpr (rolling::uses_arm_lengths<Rolling>)
-          std::tie(frame.arm_length_i, frame.arm_length_j) = levers.arm_lengths();
-        if constexpr (SeparateDrift) {
-          const vec3& drift_wj = drift[bj].angular_velocity;
-          frame.drift_velocity =
-              levers.relative_velocity(drift_vi, drift_wi, drift[bj].velocity, drift_wj);
-          frame.drift_angular_velocity_i = drift_wi;
-          frame.drift_angular_velocity_j = drift_wj;
-        }
+        const double share_j = rolling_share(shares, bj);
+        const auto [frame, levers] = pair_contact_of<Rolling, SingleElement, SeparateDrift>(
+            pair_state<double>{d, distance2, ri, rj, mass_sum, xi, centre_i, bodies.position[bj],
+                               vi, wi, bodies.velocity[bj], bodies.angular_velocity[bj],
+                               drift_vi, drift_wi, drift_velocity(drift, bj),
+                               drift_spin(drift, bj), share_i, share_j});
+        if (violation) note_overlap(*violation, bi, bj, frame.overlap, std::min(ri, rj));
         touching(slot, frame, levers, pairs_of_i[bodies.material[bj]], bi, bj, force_i, torque_i);
       }
       row_done(bi, force_i, torque_i);
@@ -373,6 +341,23 @@ class contact_pass {
     }
   }
 
+  /// Body b's velocities during the last drift; zero, and not read, without SeparateDrift.
+  static const vec3& drift_velocity([[maybe_unused]] const state::drift_motion* drift,
+                                    [[maybe_unused]] std::uint32_t b) noexcept {
+    if constexpr (SeparateDrift)
+      return drift[b].velocity;
+    else
+      return no_motion;
+  }
+  static const vec3& drift_spin([[maybe_unused]] const state::drift_motion* drift,
+                                [[maybe_unused]] std::uint32_t b) noexcept {
+    if constexpr (SeparateDrift)
+      return drift[b].angular_velocity;
+    else
+      return no_motion;
+  }
+  static inline const vec3 no_motion = vec3::Zero();
+
   /// Body b's rolling share, read only for rolling models that use it.
   static double rolling_share(const rolling_shares& shares, std::uint32_t b) noexcept {
     if constexpr (rolling::uses_contact_counts<Rolling>)
@@ -394,6 +379,14 @@ class contact_pass {
                                           const Bodies& bodies, const rolling_shares& shares,
                                           PairList& pair_list, const pair_table_type& pairs,
                                           Ledger& ledger) const {
+#if PEBBLE_HAS_LANES
+    if constexpr (VectorContacts && !Ledger::enabled)
+      return pair_lanes<Contact, Rolling, SingleElement, SeparateDrift>::template evaluate<Commit>(
+          contact_, rolling_, rows, out, step, bodies, shares, pair_list, pairs,
+          [&](std::uint32_t bi, std::uint32_t bj, double overlap, double smaller_radius) {
+            note_overlap(violation, bi, bj, overlap, smaller_radius);
+          });
+#endif
     std::uint64_t touching = 0;  // a local: kept in a register through the loop
     walk_pairs(
         bodies, shares, pair_list, pairs, rows, &violation,

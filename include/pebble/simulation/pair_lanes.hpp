@@ -1,0 +1,288 @@
+#pragma once
+// The vector path of the element-element contacts: the contact law and rolling model evaluated
+// on a batch of contacts at once, one per lane (core/lanes.hpp).
+//
+// The candidates of the rows are tested one by one (a distance and a comparison); the touching
+// ones are compacted into a buffer of lanes, stored component by component, together with what
+// their frames are built from. A full buffer, or one whose next contact has other pair
+// constants, is evaluated as a batch: its frames (pair_frame.hpp, the scalar path's builder),
+// the laws on the gathered histories, the histories scattered back. The loads are then added
+// lane by lane in the order of the candidates, with each row's loads on its own body summed
+// before they are added, as the scalar walk adds them: no two lanes write at once, so there are
+// no conflicts, and each body's loads receive the same terms in the same order as in the scalar
+// path. Where the lanes compute the scalar operations exactly (no fused multiply-adds that the
+// scalar code lacks), the two paths agree to the bit.
+#include <pebble/core/contact_history.hpp>
+#include <pebble/core/index_range.hpp>
+#include <pebble/core/lanes.hpp>
+#include <pebble/core/pair_table.hpp>
+#include <pebble/detail/contact_kernel.hpp>
+#include <pebble/simulation/pair_frame.hpp>
+#include <pebble/simulation/rolling_shares.hpp>
+#include <pebble/simulation/work_split.hpp>
+#include <pebble/state/sphere_bodies.hpp>
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+#include <type_traits>
+
+#if PEBBLE_HAS_LANES
+
+namespace pebble::detail {
+
+template <class Contact, class Rolling, bool SingleElement, bool SeparateDrift>
+class pair_lanes {
+ public:
+  using batch = lane::batch;
+  static constexpr std::size_t width = batch::size;
+  using history_type = contact_history<Contact, Rolling>;
+  using pair_entry = pair_constants<Contact, Rolling>;
+
+  /// The pair contacts of the rows `rows` with their loads added to `out`, as
+  /// contact_pass::evaluate_pairs does in the scalar path; note(body_i, body_j, overlap,
+  /// smaller radius) sees every touching contact's overlap. Returns the touching contacts.
+  template <bool Commit, class Bodies, class PairList, class Note>
+  static std::uint64_t evaluate(const Contact& law, const Rolling& model, index_range rows,
+                                const load_target& out, load_step step, const Bodies& bodies,
+                                const rolling_shares& shares, PairList& pair_list,
+                                const pair_table<Contact, Rolling>& pairs, Note&& note) noexcept {
+    const auto& x = bodies.element_positions();
+    const auto& r = bodies.element_radii();
+    [[maybe_unused]] const state::drift_motion* drift = drift_of(bodies);
+    buffer lanes{};
+    lanes.row_force = vec3::Zero();
+    lanes.row_torque = vec3::Zero();
+    std::uint64_t touching = 0;
+    for (std::uint32_t ei = rows.first; ei < rows.last; ++ei) {
+      const std::uint32_t begin = pair_list.row_begin(ei), end = pair_list.row_end(ei);
+      if (begin == end) continue;
+      const std::uint32_t bi = bodies.body_of(ei);
+      const vec3 xi = x[ei];
+      const double ri = r[ei];
+      const pair_entry* pairs_of_i = pairs.row(bodies.material[bi]);
+      for (std::uint32_t slot = begin; slot < end; ++slot) {
+        const std::uint32_t ej = pair_list.neighbor(slot);
+        const vec3 d = x[ej] - xi;
+        const double rj = r[ej], reach = ri + rj;
+        const double distance2 = d.squaredNorm();
+        if (distance2 >= reach * reach) {
+          if constexpr (Commit) pair_list.history(slot) = history_type{};
+          continue;
+        }
+        const std::uint32_t bj = bodies.body_of(ej);
+        const pair_entry* p = pairs_of_i + bodies.material[bj];
+        if (lanes.count == width || (lanes.count > 0 && p != lanes.constants))
+          flush<Commit>(law, model, lanes, out, step, pair_list, note);
+        lanes.constants = p;
+        lanes.put(lanes.count++, {ei, bi, bj, slot}, d, distance2, ri, rj, bodies, ei, bi, bj,
+                  drift, shares);
+        ++touching;
+      }
+    }
+    if (lanes.count > 0) flush<Commit>(law, model, lanes, out, step, pair_list, note);
+    lanes.close_row(out);
+    return touching;
+  }
+
+ private:
+  using lane_history = contact_history<Contact, Rolling, batch>;
+  using vector = vec3_of<batch>;
+  using levers = pair_levers<batch, SingleElement>;
+  static constexpr std::size_t history_doubles = sizeof(history_type) / sizeof(double);
+  static_assert(std::is_empty_v<history_type> ||
+                    sizeof(lane_history) == width * sizeof(history_type),
+                "a history in lanes must hold, member for member, a batch where the scalar "
+                "history holds a double");
+
+  /// Which contact a lane holds.
+  struct lane_contact {
+    std::uint32_t row, body_i, body_j, slot;
+  };
+
+  /// Components of a vector, one contact per lane.
+  struct lane_components {
+    alignas(64) double c[3][width];
+
+    void put(std::size_t l, const vec3& v) noexcept {
+      c[0][l] = v.x();
+      c[1][l] = v.y();
+      c[2][l] = v.z();
+    }
+    vector load() const noexcept {
+      return {{batch::load_aligned(c[0]), batch::load_aligned(c[1]), batch::load_aligned(c[2])}};
+    }
+    void store(const vector& v) noexcept {
+      for (int a = 0; a < 3; ++a) v.c[a].store_aligned(c[a]);
+    }
+    vec3 at(std::size_t l) const noexcept { return {c[0][l], c[1][l], c[2][l]}; }
+  };
+  struct lane_values {
+    alignas(64) double v[width];
+
+    batch load() const noexcept { return batch::load_aligned(v); }
+  };
+
+  /// The touching contacts waiting for evaluation, and the row whose loads on its own body are
+  /// being summed.
+  struct buffer {
+    std::size_t count = 0;
+    const pair_entry* constants = nullptr;
+    lane_contact which[width];
+    lane_components offset, element_i, centre_i, centre_j, velocity_i, spin_i, velocity_j,
+        spin_j, drift_velocity_i, drift_spin_i, drift_velocity_j, drift_spin_j;
+    lane_values distance2, radius_i, radius_j, mass_sum, share_i, share_j;
+    std::uint32_t row = UINT32_MAX, row_body = 0;
+    vec3 row_force, row_torque;
+
+    template <class Bodies>
+    void put(std::size_t l, lane_contact c, const vec3& d, double dist2, double ri, double rj,
+             const Bodies& bodies, std::uint32_t ei, std::uint32_t bi, std::uint32_t bj,
+             [[maybe_unused]] const state::drift_motion* drift,
+             [[maybe_unused]] const rolling_shares& shares) noexcept {
+      which[l] = c;
+      offset.put(l, d);
+      distance2.v[l] = dist2;
+      radius_i.v[l] = ri;
+      radius_j.v[l] = rj;
+      mass_sum.v[l] = bodies.inverse_mass[bi] + bodies.inverse_mass[bj];
+      velocity_i.put(l, bodies.velocity[bi]);
+      spin_i.put(l, bodies.angular_velocity[bi]);
+      velocity_j.put(l, bodies.velocity[bj]);
+      spin_j.put(l, bodies.angular_velocity[bj]);
+      if constexpr (!SingleElement) {
+        element_i.put(l, bodies.element_positions()[ei]);
+        centre_i.put(l, bodies.position[bi]);
+        centre_j.put(l, bodies.position[bj]);
+      }
+      if constexpr (SeparateDrift) {
+        drift_velocity_i.put(l, drift[bi].velocity);
+        drift_spin_i.put(l, drift[bi].angular_velocity);
+        drift_velocity_j.put(l, drift[bj].velocity);
+        drift_spin_j.put(l, drift[bj].angular_velocity);
+      }
+      if constexpr (rolling::uses_contact_counts<Rolling>) {
+        share_i.v[l] = shares[bi];
+        share_j.v[l] = shares[bj];
+      }
+    }
+
+    /// Lanes past `count` repeat the first contact, so that every lane computes finite values;
+    /// they are not written back.
+    void pad() noexcept {
+      for (std::size_t l = count; l < width; ++l) {
+        for (lane_components* v :
+             {&offset, &element_i, &centre_i, &centre_j, &velocity_i, &spin_i, &velocity_j,
+              &spin_j, &drift_velocity_i, &drift_spin_i, &drift_velocity_j, &drift_spin_j})
+          for (int a = 0; a < 3; ++a) v->c[a][l] = v->c[a][0];
+        for (lane_values* v : {&distance2, &radius_i, &radius_j, &mass_sum, &share_i, &share_j})
+          v->v[l] = v->v[0];
+      }
+    }
+
+    /// Adds the summed loads of the current row to its body, as the scalar walk does at a row's
+    /// end.
+    void close_row(const load_target& out) noexcept {
+      if (row == UINT32_MAX) return;
+      out.force[row_body] += row_force;
+      out.torque[row_body] += row_torque;
+      row_force = vec3::Zero();
+      row_torque = vec3::Zero();
+    }
+  };
+
+  template <class Bodies>
+  static const state::drift_motion* drift_of([[maybe_unused]] const Bodies& bodies) noexcept {
+    if constexpr (SeparateDrift)
+      return bodies.drift_motions();
+    else
+      return nullptr;
+  }
+
+  /// Evaluates the buffered contacts as one batch, adds their loads and empties the buffer.
+  template <bool Commit, class PairList, class Note>
+  static void flush(const Contact& law, const Rolling& model, buffer& b, const load_target& out,
+                    load_step step, PairList& pair_list, Note& note) noexcept {
+    b.pad();
+    const vector offset = b.offset.load(), element_i = b.element_i.load(),
+                 centre_i = b.centre_i.load(), centre_j = b.centre_j.load(),
+                 velocity_i = b.velocity_i.load(), spin_i = b.spin_i.load(),
+                 velocity_j = b.velocity_j.load(), spin_j = b.spin_j.load(),
+                 drift_velocity_i = b.drift_velocity_i.load(), drift_spin_i = b.drift_spin_i.load(),
+                 drift_velocity_j = b.drift_velocity_j.load(), drift_spin_j = b.drift_spin_j.load();
+    const batch distance2 = b.distance2.load(), radius_i = b.radius_i.load(),
+                radius_j = b.radius_j.load(), mass_sum = b.mass_sum.load(),
+                share_i = b.share_i.load(), share_j = b.share_j.load();
+    const auto [frame, lever] = pair_contact_of<Rolling, SingleElement, SeparateDrift>(
+        pair_state<batch>{offset, distance2, radius_i, radius_j, mass_sum, element_i, centre_i,
+                          centre_j, velocity_i, spin_i, velocity_j, spin_j, drift_velocity_i,
+                          drift_spin_i, drift_velocity_j, drift_spin_j, share_i, share_j});
+    lane_history history = gather(b, pair_list);
+    const basic_contact_loads<batch> loads =
+        resolve_contact<SeparateDrift>(law, model, frame, *b.constants, history, step);
+    if constexpr (Commit) scatter(history, b, pair_list);
+
+    auto [torque_on_i, taken_from_j] = lever.torques(loads.force_on_i);
+    if constexpr (Rolling::active) taken_from_j -= loads.rolling.on_j;
+    lane_components force, torque_i, rolling_i, torque_j;
+    force.store(loads.force_on_i);
+    torque_i.store(torque_on_i);
+    if constexpr (Rolling::active) rolling_i.store(loads.rolling.on_i);
+    torque_j.store(taken_from_j);
+    lane_values overlap, smaller;
+    frame.overlap.store_aligned(overlap.v);
+    lane::min(radius_i, radius_j).store_aligned(smaller.v);
+    for (std::size_t l = 0; l < b.count; ++l) {
+      const lane_contact& c = b.which[l];
+      note(c.body_i, c.body_j, overlap.v[l], smaller.v[l]);
+      if (c.row != b.row) {
+        b.close_row(out);
+        b.row = c.row;
+        b.row_body = c.body_i;
+      }
+      const vec3 f = force.at(l);
+      b.row_force += f;
+      b.row_torque += torque_i.at(l);
+      if constexpr (Rolling::active) b.row_torque += rolling_i.at(l);
+      out.subtract(c.body_j, f, torque_j.at(l));
+    }
+    b.count = 0;
+  }
+
+  /// The histories of the buffered contacts, lane l holding lane l's (padding lanes the first
+  /// one's). Member m of a scalar history is double m of its bytes and batch m of the lanes'.
+  template <class PairList>
+  static lane_history gather(const buffer& b, PairList& pair_list) noexcept {
+    lane_history lanes{};
+    if constexpr (!std::is_empty_v<history_type>) {
+      alignas(64) double transposed[history_doubles][width];
+      for (std::size_t l = 0; l < width; ++l) {
+        double scalar[history_doubles];
+        std::memcpy(scalar, &pair_list.history(b.which[l < b.count ? l : 0].slot),
+                    sizeof(history_type));
+        for (std::size_t m = 0; m < history_doubles; ++m) transposed[m][l] = scalar[m];
+      }
+      std::memcpy(static_cast<void*>(&lanes), transposed, sizeof(lane_history));
+    }
+    return lanes;
+  }
+
+  template <class PairList>
+  static void scatter(const lane_history& lanes, const buffer& b, PairList& pair_list) noexcept {
+    if constexpr (!std::is_empty_v<history_type>) {
+      alignas(64) double transposed[history_doubles][width];
+      std::memcpy(transposed, static_cast<const void*>(&lanes), sizeof(lane_history));
+      for (std::size_t l = 0; l < b.count; ++l) {
+        double scalar[history_doubles];
+        for (std::size_t m = 0; m < history_doubles; ++m) scalar[m] = transposed[m][l];
+        std::memcpy(static_cast<void*>(&pair_list.history(b.which[l].slot)), scalar,
+                    sizeof(history_type));
+      }
+    }
+  }
+};
+
+}  // namespace pebble::detail
+
+#endif
