@@ -14,6 +14,8 @@ endfunction()
 foreach(contact hookean hertz_mindlin)
   foreach(rolling none constant_torque rvd viscous)
     pebble_bed_unit(${contact}_${rolling} PEBBLE_BENCH_CONTACT=${contact} PEBBLE_BENCH_ROLLING=${rolling})
+    pebble_bed_unit(${contact}_${rolling}_lanes PEBBLE_BENCH_CONTACT=${contact}
+                    PEBBLE_BENCH_ROLLING=${rolling} PEBBLE_BENCH_LANES=true)
   endforeach()
 endforeach()
 # The richer variants of the default: what the other integrator and the energy ledger cost.
@@ -25,6 +27,8 @@ pebble_bed_unit(hertz_mindlin_none_ledger PEBBLE_BENCH_CONTACT=hertz_mindlin PEB
 pebble_add_benchmark(bench_accuracy SOURCES accuracy/main.cpp)
 # The scene run side by side with LAMMPS (bench/lammps/compare.sh).
 pebble_add_benchmark(bench_lammps_scene SOURCES lammps/scene.cpp)
+pebble_add_benchmark(bench_lammps_scene_lanes SOURCES lammps/scene.cpp)
+target_compile_definitions(bench_lammps_scene_lanes PRIVATE PEBBLE_BENCH_LANES=true)
 # One thread against two on the settled beds.
 pebble_add_benchmark(bench_threads SOURCES threads.cpp)
 # Spheres against clumps at the same bulk volume of material.

@@ -1,6 +1,7 @@
 // Settled bed, composed simulator, for the policies named by the macros PEBBLE_BENCH_CONTACT,
-// PEBBLE_BENCH_ROLLING and optionally PEBBLE_BENCH_INTEGRATOR and PEBBLE_BENCH_LEDGER (one
-// translation unit per combination, as a host project would compile its one simulator).
+// PEBBLE_BENCH_ROLLING and optionally PEBBLE_BENCH_INTEGRATOR, PEBBLE_BENCH_LEDGER and
+// PEBBLE_BENCH_LANES (the pair contacts in lanes; one translation unit per combination, as a host
+// project would compile its one simulator).
 #include <string>
 #include <support/bed_benchmark.hpp>
 #include <support/policy_product.hpp>
@@ -14,8 +15,13 @@ using namespace pebble;
 #ifndef PEBBLE_BENCH_LEDGER
 #define PEBBLE_BENCH_LEDGER false
 #endif
-using config = test::bundle<contact::PEBBLE_BENCH_CONTACT, rolling::PEBBLE_BENCH_ROLLING,
-                            integrate::PEBBLE_BENCH_INTEGRATOR, PEBBLE_BENCH_LEDGER>;
+#ifndef PEBBLE_BENCH_LANES
+#define PEBBLE_BENCH_LANES false
+#endif
+struct config : test::bundle<contact::PEBBLE_BENCH_CONTACT, rolling::PEBBLE_BENCH_ROLLING,
+                             integrate::PEBBLE_BENCH_INTEGRATOR, PEBBLE_BENCH_LEDGER> {
+  static constexpr bool vector_contacts = PEBBLE_BENCH_LANES;
+};
 
 /// The benchmark's name: law/rolling, then what differs from the default bundle. Built by
 /// appending (GCC 12 warns falsely on operator+ here).
@@ -25,6 +31,7 @@ std::string name(std::size_t n) {
   if (!std::is_same_v<config::integrator, integrate::velocity_verlet>)
     s.append("/").append(config::integrator::name);
   if (config::energy_ledger) s.append("/ledger");
+  if (config::vector_contacts) s.append("/lanes");
   return s.append("/").append(std::to_string(n));
 }
 

@@ -7,7 +7,8 @@
 # depend on how fast this shared machine happens to be during one block of runs.
 #   bash bench/lammps/compare.sh [steps] [seeds] [shapes] [rounds]
 # PEBBLE_ARCH=native (or x86-64-v3, ...) in the environment builds pebble for that instruction
-# set (cmake/pebble_helpers.cmake); empty, the portable default.
+# set (cmake/pebble_helpers.cmake); empty, the portable default. PEBBLE_LANES=1 times pebble with
+# its pair contacts in lanes (bench_lammps_scene_lanes).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 steps=${1:-20000}
@@ -20,7 +21,9 @@ if ! command -v lmp >/dev/null; then
   apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq lammps
 fi
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DPEBBLE_BUILD_BENCHMARKS=ON -DPEBBLE_ARCH="${PEBBLE_ARCH:-}" >/dev/null
-cmake --build build -j "$(nproc)" --target bench_lammps_scene
+scene=bench_lammps_scene
+[ "${PEBBLE_LANES:-0}" = 1 ] && scene=bench_lammps_scene_lanes
+cmake --build build -j "$(nproc)" --target "$scene"
 mkdir -p "$work"
 mpi=(mpirun --allow-run-as-root --oversubscribe)
 
@@ -28,7 +31,7 @@ for shape in $shapes; do
   elements=1; [ "$shape" = tri ] && elements=3
   for seed in $(seq 1 "$seeds"); do
     for threads in 1 2; do
-      ./build/bench/bench_lammps_scene "$shape" "$seed" "$work" "$steps" "$threads" \
+      ./build/bench/"$scene" "$shape" "$seed" "$work" "$steps" "$threads" \
         >"$work/pebble_${shape}_${seed}_${threads}.txt"
     done
   done
@@ -89,7 +92,7 @@ done
 
 # Interleaved rounds: body-steps per second of each run, then the median of each ratio.
 pebble_rate() {  # shape threads
-  ./build/bench/bench_lammps_scene "$1" 1 "$work" "$steps" "$2" | awk '/^pebble/ { print $(NF-8) }'
+  ./build/bench/"$scene" "$1" 1 "$work" "$steps" "$2" | awk '/^pebble/ { print $(NF-8) }'
 }
 lammps_rate() {  # shape ranks elements
   (cd "$work" && "${mpi[@]}" -np "$2" lmp -in "../../bench/lammps/in.$1.lmp" -var data "$1_1.data" \

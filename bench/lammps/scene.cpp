@@ -8,7 +8,8 @@
 // offset of up to 1 mm (and, for tri-sphere clumps, turned at random), falling onto the floor
 // of a 0.34 x 0.34 m box with plane side walls. Glass-like: density 2500, E = 2.16e8 Pa,
 // nu = 0.3, e = 0.5, mu = 0.5, constant rolling torque mu_r = 0.1. Hertz-Mindlin, velocity
-// Verlet, dt = 0.2 T_R, skin 1 mm.
+// Verlet, dt = 0.2 T_R, skin 1 mm. Built as bench_lammps_scene (scalar contacts) and
+// bench_lammps_scene_lanes (PEBBLE_BENCH_LANES: the pair contacts in lanes).
 #include <pebble/clumps.hpp>
 
 #include <Eigen/Geometry>
@@ -87,9 +88,15 @@ void write_data(const std::filesystem::path& file, const std::vector<body_start>
     }
 }
 
+#ifndef PEBBLE_BENCH_LANES
+#define PEBBLE_BENCH_LANES false
+#endif
 template <class Shape>
-using config = test::bundle<contact::hertz_mindlin, rolling::constant_torque,
-                            integrate::velocity_verlet, false, Shape>;
+struct config
+    : test::bundle<contact::hertz_mindlin, rolling::constant_torque, integrate::velocity_verlet,
+                   false, Shape> {
+  static constexpr bool vector_contacts = PEBBLE_BENCH_LANES;
+};
 
 template <class Shape, class Add>
 void run(const std::vector<body_start>& bodies, Add&& add, long steps, unsigned threads,

@@ -4,7 +4,6 @@
 #include <pebble/core/effective_moduli.hpp>
 #include <pebble/rolling/geometry.hpp>
 
-#include <algorithm>
 #include <string_view>
 
 namespace pebble::rolling {
@@ -14,10 +13,14 @@ namespace pebble::rolling {
 struct spring {
   double stiffness_ratio = 0.1;  ///< k_r / (E* R*^3), dimensionless
 
-  struct history_type {
-    vec3 rotation = vec3::Zero();                     ///< theta [rad]
+  /// Written over its number type, as every per-contact state is, so that the model also
+  /// runs with one contact per lane (core/lanes.hpp).
+  template <class T>
+  struct rotation_history {
+    vec3_of<T> rotation = vec3_of<T>::Zero();         ///< theta [rad]
     void mirror() noexcept { rotation = -rotation; }  ///< j's view turns the other way
   };
+  using history_type = rotation_history<double>;
   static constexpr bool active = true;
   static constexpr std::string_view name = "spring";
   void validate() const {
@@ -34,14 +37,20 @@ struct spring {
     return {stiffness_ratio * effective_young(a, b), p.rolling_friction};
   }
 
-  torque evaluate(const geometry& g, const coefficients& c, history_type& h) const noexcept {
+  /// Branches are lane-wise choices (lane::choose), which for one contact are the plain
+  /// branches.
+  template <class T>
+  basic_torque<T> evaluate(const basic_geometry<T>& g, const coefficients& c,
+                           rotation_history<T>& h) const noexcept {
     h.rotation = tangential_part(h.rotation, g.normal) + g.history_step * relative_rolling_drift(g);
-    const double r = g.effective_radius, stiffness = c.modulus * r * r * r;
-    vec3 on_i = -stiffness * h.rotation;
-    const double limit = c.rolling_friction * r * g.normal_force;
-    if (on_i.squaredNorm() > limit * limit) {
-      on_i *= limit / on_i.norm();
-      h.rotation = on_i / -stiffness;  // the spring holds the capped torque
+    const T r = g.effective_radius, stiffness = c.modulus * r * r * r;
+    vec3_of<T> on_i = -stiffness * h.rotation;
+    const T limit = c.rolling_friction * r * g.normal_force;
+    const auto capped = on_i.squaredNorm() > limit * limit;
+    if (lane::any(capped)) {
+      on_i = lane::choose(capped, vec3_of<T>(on_i * (limit / on_i.norm())), on_i);
+      // The spring holds the capped torque.
+      h.rotation = lane::choose(capped, vec3_of<T>(on_i / -stiffness), h.rotation);
     }
     return {on_i, -on_i};
   }

@@ -114,6 +114,9 @@ struct lane_vec3 {
   friend lane_vec3 operator*(const lane_vec3& v, const B& s) noexcept {
     return {{v.c[0] * s, v.c[1] * s, v.c[2] * s}};
   }
+  friend lane_vec3 operator/(const lane_vec3& v, const B& s) noexcept {
+    return {{v.c[0] / s, v.c[1] / s, v.c[2] / s}};
+  }
   friend lane_vec3 operator*(double s, const lane_vec3& v) noexcept { return B(s) * v; }
   friend lane_vec3 operator*(const lane_vec3& v, double s) noexcept { return v * B(s); }
 };
