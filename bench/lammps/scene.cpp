@@ -83,8 +83,8 @@ void write_data(const std::filesystem::path& file, const std::vector<body_start>
         out << id++ << " 1 " << x.x() << ' ' << x.y() << ' ' << x.z() << ' ' << 2 * radius << ' '
             << atom_density << ' ' << b + 1 << '\n';
       else
-        out << id++ << " 1 " << 2 * radius << ' ' << atom_density << ' ' << x.x() << ' ' << x.y() << ' '
-            << x.z() << '\n';
+        out << id++ << " 1 " << 2 * radius << ' ' << atom_density << ' ' << x.x() << ' ' << x.y()
+            << ' ' << x.z() << '\n';
     }
 }
 
@@ -92,9 +92,8 @@ void write_data(const std::filesystem::path& file, const std::vector<body_start>
 #define PEBBLE_BENCH_LANES false
 #endif
 template <class Shape>
-struct config
-    : test::bundle<contact::hertz_mindlin, rolling::constant_torque, integrate::velocity_verlet,
-                   false, Shape> {
+struct config : test::bundle<contact::hertz_mindlin, rolling::constant_torque,
+                             integrate::velocity_verlet, false, Shape> {
   static constexpr bool vector_contacts = PEBBLE_BENCH_LANES;
 };
 

@@ -41,8 +41,8 @@ void add_body(Sim& sim, material_id m, const vec3& x, const vec3& v, const vec3&
     sim.add(shape::axisymmetric_clump("rod", {{0, 0.003}, {0.004, 0.004}, {0.008, 0.0025}}), m, x,
             vec3(Eigen::AngleAxisd(angle, axis) * vec3::UnitX()), v, w);
   else
-    sim.add(shape::clump("ell", {{{0, 0, 0}, 0.003}, {{0.005, 0, 0}, 0.003},
-                                 {{0, 0.004, 0.001}, 0.0025}}),
+    sim.add(shape::clump("ell",
+                         {{{0, 0, 0}, 0.003}, {{0.005, 0, 0}, 0.003}, {{0, 0.004, 0.001}, 0.0025}}),
             m, x, Eigen::Quaterniond(Eigen::AngleAxisd(angle, axis)), v, w);
 }
 #else
@@ -66,7 +66,8 @@ std::vector<motion> pour(std::size_t& contact_steps) {
   materials mats;
   const material_id a = mats.add({.density = 2500, .shear_modulus = 8.31e7, .poisson_ratio = 0.3});
   const material_id b = mats.add({.density = 1200, .shear_modulus = 2e7, .poisson_ratio = 0.35});
-  const material_id steel = mats.add({.density = 7800, .young_modulus = 2.1e11, .poisson_ratio = 0.3});
+  const material_id steel =
+      mats.add({.density = 7800, .young_modulus = 2.1e11, .poisson_ratio = 0.3});
   mats.pair(a, a, {.restitution = 0.5, .friction = 0.4, .rolling_friction = 0.05});
   mats.pair(a, b, {.restitution = 0.4, .friction = 0.3, .rolling_friction = 0.1});
   mats.pair(b, b, {.restitution = 0.3, .friction = 0.6, .rolling_friction = 0.02});
@@ -115,8 +116,7 @@ constexpr double position_tolerance = 0, velocity_tolerance = 0, spin_tolerance 
 
 /// The largest difference between two runs' vectors, over every particle and compared state.
 template <class Field>
-double largest_difference(const std::vector<motion>& a, const std::vector<motion>& b,
-                          Field field) {
+double largest_difference(const std::vector<motion>& a, const std::vector<motion>& b, Field field) {
   double worst = 0;
   for (std::size_t s = 0; s < compared_states; ++s)
     for (std::size_t i = 0; i < (a[s].*field).size(); ++i)

@@ -50,7 +50,8 @@ TEST_CASE("a rolling model with its own stiffness and history, added without cor
 }
 
 namespace {
-struct spring_in_lanes : pebble::test::bundle<pebble::contact::hertz_mindlin, pebble::rolling::spring> {
+struct spring_in_lanes
+    : pebble::test::bundle<pebble::contact::hertz_mindlin, pebble::rolling::spring> {
   static constexpr bool vector_contacts = true;
 };
 }  // namespace
@@ -75,7 +76,8 @@ TEST_CASE("the added rolling model runs in lanes as written") {
     }
     return w;
   };
-  const auto scalar = spins(std::type_identity<test::bundle<contact::hertz_mindlin, rolling::spring>>{});
+  const auto scalar =
+      spins(std::type_identity<test::bundle<contact::hertz_mindlin, rolling::spring>>{});
   const auto lanes = spins(std::type_identity<spring_in_lanes>{});
   REQUIRE(scalar.size() == lanes.size());
   CHECK(std::abs(scalar.back().x() - 5) > 0.1);  // the spring has turned the sphere

@@ -35,7 +35,8 @@ using force = basic_force<double>;
 /// the current tangent plane. A default-constructed value means "no contact".
 template <class T>
 struct basic_tangential_spring {
-  vec3_of<T> displacement = vec3_of<T>::Zero();  ///< xi [m], accumulated from the sliding of i over j
+  vec3_of<T> displacement =
+      vec3_of<T>::Zero();  ///< xi [m], accumulated from the sliding of i over j
 
   /// The spring seen from j: the neighbour list may swap a pair's sides when the bodies are
   /// re-sorted, and the relative motion, hence xi, changes sign with them.

@@ -91,8 +91,7 @@ struct hookean {
                           hookean_history<T>& history, double dt) const noexcept {
     const auto fresh = history.normal_stiffness == 0.0;
     if (lane::any(fresh))
-      history.normal_stiffness =
-          lane::choose(fresh, stiffness<T>(g, c), history.normal_stiffness);
+      history.normal_stiffness = lane::choose(fresh, stiffness<T>(g, c), history.normal_stiffness);
     const T kn = history.normal_stiffness;
     const T kt = tangential_stiffness_ratio * kn;
     const T elastic = kn * g.overlap;
@@ -101,8 +100,8 @@ struct hookean {
     const T normal = lane::max(T(0.0), elastic + normal_dashpot * g.normal_speed);
     const vec3_of<T> tangential_dashpot =
         -c.tangential_damping * lane::sqrt(g.effective_mass * kt) * g.tangential_velocity;
-    const vec3_of<T> tangential = detail::spring_force<T>(history.spring, g, kt, tangential_dashpot,
-                                                          T(c.friction * normal));
+    const vec3_of<T> tangential =
+        detail::spring_force<T>(history.spring, g, kt, tangential_dashpot, T(c.friction * normal));
     return {normal, elastic, tangential};
   }
 

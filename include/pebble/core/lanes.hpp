@@ -46,11 +46,21 @@ inline double choose(bool condition, double yes, double no) noexcept {
 inline vec3 choose(bool condition, const vec3& yes, const vec3& no) noexcept {
   return condition ? yes : no;
 }
-inline double max(double a, double b) noexcept { return std::max(a, b); }
-inline double min(double a, double b) noexcept { return std::min(a, b); }
-inline double sqrt(double a) noexcept { return std::sqrt(a); }
-inline bool all(bool condition) noexcept { return condition; }
-inline bool any(bool condition) noexcept { return condition; }
+inline double max(double a, double b) noexcept {
+  return std::max(a, b);
+}
+inline double min(double a, double b) noexcept {
+  return std::min(a, b);
+}
+inline double sqrt(double a) noexcept {
+  return std::sqrt(a);
+}
+inline bool all(bool condition) noexcept {
+  return condition;
+}
+inline bool any(bool condition) noexcept {
+  return condition;
+}
 /// f applied to each lane; for a scalar, to the scalar. For functions without a lane form whose
 /// result must match the scalar path exactly (std::pow).
 template <class F>
@@ -150,11 +160,21 @@ inline lane_vec3<batch> choose(const mask& condition, const lane_vec3<batch>& ye
 }
 // std::max(a, b) is (a < b) ? b : a and std::min(a, b) is (b < a) ? b : a; the same choices
 // give the same lanes where the hardware min and max would differ (signed zeros, NaN).
-inline batch max(const batch& a, const batch& b) noexcept { return xsimd::select(a < b, b, a); }
-inline batch min(const batch& a, const batch& b) noexcept { return xsimd::select(b < a, b, a); }
-inline batch sqrt(const batch& a) noexcept { return xsimd::sqrt(a); }
-inline bool all(const mask& condition) noexcept { return xsimd::all(condition); }
-inline bool any(const mask& condition) noexcept { return xsimd::any(condition); }
+inline batch max(const batch& a, const batch& b) noexcept {
+  return xsimd::select(a < b, b, a);
+}
+inline batch min(const batch& a, const batch& b) noexcept {
+  return xsimd::select(b < a, b, a);
+}
+inline batch sqrt(const batch& a) noexcept {
+  return xsimd::sqrt(a);
+}
+inline bool all(const mask& condition) noexcept {
+  return xsimd::all(condition);
+}
+inline bool any(const mask& condition) noexcept {
+  return xsimd::any(condition);
+}
 template <class F>
 batch each(const batch& a, F&& f) noexcept {
   alignas(batch::arch_type::alignment()) double values[batch::size];

@@ -2,8 +2,8 @@
 // Checks a policy bundle requirement by requirement, so that a wrong bundle fails with a
 // sentence naming what is missing rather than with a substitution failure deep in the loops.
 #include <pebble/config.hpp>
-#include <pebble/core/lanes.hpp>
 #include <pebble/contact/concept.hpp>
+#include <pebble/core/lanes.hpp>
 #include <pebble/integrate/concept.hpp>
 #include <pebble/rolling/concept.hpp>
 #include <pebble/shape/concept.hpp>

@@ -77,18 +77,19 @@ inline basic_contact_loads<T> resolve_contact(const Contact& law, const Rolling&
   loads.law = law.evaluate(g, p.contact, history.contact, step.time_step);
   loads.force_on_i = loads.law.tangential - loads.law.normal * f.normal;
   if constexpr (Rolling::active) {
-    const rolling::basic_geometry<T> rg{f.normal,
-                               f.angular_velocity_i,
-                               f.angular_velocity_j,
-                               loads.law.normal,
-                               f.effective_radius,
-                               f.shared_inverse_inertia,
-                               SeparateDrift ? f.drift_angular_velocity_i : f.angular_velocity_i,
-                               SeparateDrift ? f.drift_angular_velocity_j : f.angular_velocity_j,
-                               step.time_step,
-                               step.history_step,
-                               f.arm_length_i,
-                               f.arm_length_j};
+    const rolling::basic_geometry<T> rg{
+        f.normal,
+        f.angular_velocity_i,
+        f.angular_velocity_j,
+        loads.law.normal,
+        f.effective_radius,
+        f.shared_inverse_inertia,
+        SeparateDrift ? f.drift_angular_velocity_i : f.angular_velocity_i,
+        SeparateDrift ? f.drift_angular_velocity_j : f.angular_velocity_j,
+        step.time_step,
+        step.history_step,
+        f.arm_length_i,
+        f.arm_length_j};
     loads.rolling = rolling_model.evaluate(rg, p.rolling, history.rolling);
   }
   return loads;

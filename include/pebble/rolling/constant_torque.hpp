@@ -39,12 +39,11 @@ struct constant_torque {
     const T speed = w_rt.norm();
     const auto still = speed == 0.0;
     if (lane::all(still)) return {};
-    const T per_speed =
-        opposing_torque_per_speed(T(c.lever(g.effective_radius) * g.normal_force), speed, g, bounded);
+    const T per_speed = opposing_torque_per_speed(T(c.lever(g.effective_radius) * g.normal_force),
+                                                  speed, g, bounded);
     const vec3_of<T> on_i = lane::choose(still, vec3_of<T>::Zero(), vec3_of<T>(-per_speed * w_rt));
     return {on_i, -on_i};
   }
-
 };
 
 }  // namespace pebble::rolling

@@ -47,7 +47,6 @@ struct edem_standard {
     const vec3_of<T> t = -(c.lever(arm) * normal_force / speed) * w;
     return lane::choose(acts, t, vec3_of<T>::Zero());
   }
-
 };
 
 }  // namespace pebble::rolling

@@ -42,12 +42,11 @@ struct rvd {
     const T speed = spin.norm();
     const auto still = speed == 0.0;
     if (lane::all(still)) return {};
-    const T per_speed =
-        opposing_torque_per_speed(T(c.lever(g.effective_radius) * g.normal_force), speed, g, bounded);
+    const T per_speed = opposing_torque_per_speed(T(c.lever(g.effective_radius) * g.normal_force),
+                                                  speed, g, bounded);
     const vec3_of<T> t = lane::choose(still, vec3_of<T>::Zero(), vec3_of<T>(-per_speed * spin));
     return {t, t};
   }
-
 };
 
 }  // namespace pebble::rolling

@@ -34,7 +34,6 @@ struct viscous {
                             g.effective_radius * relative_rolling_velocity(g);
     return {on_i, -on_i};
   }
-
 };
 
 }  // namespace pebble::rolling

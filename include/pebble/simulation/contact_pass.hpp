@@ -175,21 +175,20 @@ class contact_pass {
       vec3 force_i = vec3::Zero(), torque_i = vec3::Zero();
       for (std::uint32_t slot = begin; slot < end; ++slot) {
         const std::uint32_t ej = pair_list.neighbor(slot);
-        const vec3 d = x[ej] - xi;
-        const double rj = r[ej], reach = ri + rj;
-        const double distance2 = d.squaredNorm();
-        if (distance2 >= reach * reach) {
+        const double rj = r[ej];
+        const element_gap gap = gap_between(xi, ri, x[ej], rj);
+        if (!gap.touching) {
           apart(slot);
           continue;
         }
         const std::uint32_t bj = bodies.body_of(ej);
         const double mass_sum = inv_mi + bodies.inverse_mass[bj];
         const double share_j = rolling_share(shares, bj);
-        const auto [frame, levers] = pair_contact_of<Rolling, SingleElement, SeparateDrift>(
-            pair_state<double>{d, distance2, ri, rj, mass_sum, xi, centre_i, bodies.position[bj],
-                               vi, wi, bodies.velocity[bj], bodies.angular_velocity[bj],
-                               drift_vi, drift_wi, drift_velocity(drift, bj),
-                               drift_spin(drift, bj), share_i, share_j});
+        const auto [frame, levers] =
+            pair_contact_of<Rolling, SingleElement, SeparateDrift>(pair_state<double>{
+                gap.offset, gap.distance2, ri, rj, mass_sum, xi, centre_i, bodies.position[bj], vi,
+                wi, bodies.velocity[bj], bodies.angular_velocity[bj], drift_vi, drift_wi,
+                drift_velocity(drift, bj), drift_spin(drift, bj), share_i, share_j});
         if (violation) note_overlap(*violation, bi, bj, frame.overlap, std::min(ri, rj));
         touching(slot, frame, levers, pairs_of_i[bodies.material[bj]], bi, bj, force_i, torque_i);
       }

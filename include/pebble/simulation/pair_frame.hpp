@@ -40,6 +40,19 @@ struct pair_state {
   const T& share_j;
 };
 
+/// Two element spheres' centre offset x_j - x_i, its square, and whether they overlap: the test
+/// every candidate pair takes before its frame is built.
+struct element_gap {
+  vec3 offset;
+  double distance2;
+  bool touching;
+};
+inline element_gap gap_between(const vec3& xi, double ri, const vec3& xj, double rj) noexcept {
+  const vec3 d = xj - xi;
+  const double reach = ri + rj, distance2 = d.squaredNorm();
+  return {d, distance2, distance2 < reach * reach};
+}
+
 template <class T, bool SingleElement>
 using pair_levers = std::conditional_t<SingleElement, sphere_levers<T>, element_levers<T>>;
 

@@ -64,10 +64,8 @@ class pair_lanes {
       const pair_entry* pairs_of_i = pairs.row(bodies.material[bi]);
       for (std::uint32_t slot = begin; slot < end; ++slot) {
         const std::uint32_t ej = pair_list.neighbor(slot);
-        const vec3 d = x[ej] - xi;
-        const double rj = r[ej], reach = ri + rj;
-        const double distance2 = d.squaredNorm();
-        if (distance2 >= reach * reach) {
+        const element_gap gap = gap_between(xi, ri, x[ej], r[ej]);
+        if (!gap.touching) {
           if constexpr (Commit) pair_list.history(slot) = history_type{};
           continue;
         }
@@ -76,8 +74,7 @@ class pair_lanes {
         if (lanes.count == width || (lanes.count > 0 && p != lanes.constants))
           flush<Commit>(law, model, lanes, out, step, pair_list, note);
         lanes.constants = p;
-        lanes.put(lanes.count++, {ei, bi, bj, slot}, d, distance2, ri, rj, bodies, ei, bi, bj,
-                  drift, shares);
+        lanes.put(lanes.count++, {ei, bi, bj, slot}, gap, ri, r[ej], bodies, drift, shares);
         ++touching;
       }
     }
@@ -130,20 +127,20 @@ class pair_lanes {
     std::size_t count = 0;
     const pair_entry* constants = nullptr;
     lane_contact which[width];
-    lane_components offset, element_i, centre_i, centre_j, velocity_i, spin_i, velocity_j,
-        spin_j, drift_velocity_i, drift_spin_i, drift_velocity_j, drift_spin_j;
+    lane_components offset, element_i, centre_i, centre_j, velocity_i, spin_i, velocity_j, spin_j,
+        drift_velocity_i, drift_spin_i, drift_velocity_j, drift_spin_j;
     lane_values distance2, radius_i, radius_j, mass_sum, share_i, share_j;
     std::uint32_t row = UINT32_MAX, row_body = 0;
     vec3 row_force, row_torque;
 
     template <class Bodies>
-    void put(std::size_t l, lane_contact c, const vec3& d, double dist2, double ri, double rj,
-             const Bodies& bodies, std::uint32_t ei, std::uint32_t bi, std::uint32_t bj,
-             [[maybe_unused]] const state::drift_motion* drift,
+    void put(std::size_t l, lane_contact c, const element_gap& gap, double ri, double rj,
+             const Bodies& bodies, [[maybe_unused]] const state::drift_motion* drift,
              [[maybe_unused]] const rolling_shares& shares) noexcept {
+      const std::uint32_t bi = c.body_i, bj = c.body_j;
       which[l] = c;
-      offset.put(l, d);
-      distance2.v[l] = dist2;
+      offset.put(l, gap.offset);
+      distance2.v[l] = gap.distance2;
       radius_i.v[l] = ri;
       radius_j.v[l] = rj;
       mass_sum.v[l] = bodies.inverse_mass[bi] + bodies.inverse_mass[bj];
@@ -152,7 +149,7 @@ class pair_lanes {
       velocity_j.put(l, bodies.velocity[bj]);
       spin_j.put(l, bodies.angular_velocity[bj]);
       if constexpr (!SingleElement) {
-        element_i.put(l, bodies.element_positions()[ei]);
+        element_i.put(l, bodies.element_positions()[c.row]);
         centre_i.put(l, bodies.position[bi]);
         centre_j.put(l, bodies.position[bj]);
       }
@@ -173,8 +170,8 @@ class pair_lanes {
     void pad() noexcept {
       for (std::size_t l = count; l < width; ++l) {
         for (lane_components* v :
-             {&offset, &element_i, &centre_i, &centre_j, &velocity_i, &spin_i, &velocity_j,
-              &spin_j, &drift_velocity_i, &drift_spin_i, &drift_velocity_j, &drift_spin_j})
+             {&offset, &element_i, &centre_i, &centre_j, &velocity_i, &spin_i, &velocity_j, &spin_j,
+              &drift_velocity_i, &drift_spin_i, &drift_velocity_j, &drift_spin_j})
           for (int a = 0; a < 3; ++a) v->c[a][l] = v->c[a][0];
         for (lane_values* v : {&distance2, &radius_i, &radius_j, &mass_sum, &share_i, &share_j})
           v->v[l] = v->v[0];
