@@ -3,7 +3,10 @@
 // runs it under callgrind for instruction counts (which do not depend on what else the machine
 // is doing) and alternately for wall times.
 //
-//   bench_step_probe baseline|composed <particles> <steps>
+// With "_lanes" both evaluate their sphere-sphere contacts in lanes (vector_contacts; the
+// baseline's hand-written vector loop).
+//
+//   bench_step_probe baseline|composed|baseline_lanes|composed_lanes <particles> <steps>
 #include <baseline/hertz_bed.hpp>
 #include <chrono>
 #include <cstdio>
@@ -23,24 +26,42 @@ void timed(int steps, F&& f) {
               std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
 }
 
+struct in_lanes : pebble::test::bundle<> {
+  static constexpr bool vector_contacts = true;
+};
+
+/// Times `steps` steps of the composed simulator of Cfg or of the baseline built from it.
+template <class Cfg>
+void probe(const pebble::bench::bed& b, bool baseline, int steps) {
+  using namespace pebble;
+  const bench::bed_materials m;
+  auto sim = bench::load_bed<Cfg>(b, m);
+  if (!baseline) {
+    timed(steps, [&] { sim.step(); });
+  } else {
+    auto base = bench::baseline_for(b, m, sim, Cfg::vector_contacts);
+    timed(steps, [&] { base.step(); });
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace pebble;
   if (argc != 4) {
-    std::fprintf(stderr, "usage: %s baseline|composed <particles> <steps>\n", argv[0]);
+    std::fprintf(stderr,
+                 "usage: %s baseline|composed|baseline_lanes|composed_lanes <particles> <steps>\n",
+                 argv[0]);
     return 2;
   }
   const std::string which = argv[1];
   const auto n = static_cast<std::size_t>(std::atol(argv[2]));
   const int steps = std::atoi(argv[3]);
   const bench::bed b = bench::settled_bed(n);
-  const bench::bed_materials m;
-  auto sim = bench::load_bed<test::bundle<>>(b, m);
-  if (which == "composed") {
-    timed(steps, [&] { sim.step(); });
-  } else {
-    auto base = bench::baseline_for(b, m, sim);
-    timed(steps, [&] { base.step(); });
-  }
+  const bool lanes = which.ends_with("_lanes");
+  const bool baseline = which.starts_with("baseline");
+  if (lanes)
+    probe<in_lanes>(b, baseline, steps);
+  else
+    probe<test::bundle<>>(b, baseline, steps);
 }

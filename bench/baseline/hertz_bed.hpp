@@ -6,7 +6,12 @@
 // the contact loops with the force law inlined, one pass for the correction. It implements
 // exactly the physics of pebble's composed simulator with the same configuration (a test checks
 // that both give the same trajectory), so the benchmark measures what composition costs.
+//
+// Constructed with `lanes`, it evaluates the sphere-sphere contacts as pebble's vector path does
+// (vector_contacts), written out by hand on xsimd batches: the touching pairs compacted into a
+// buffer of lanes, the force law on the batch, the loads added lane by lane in candidate order.
 #include <pebble/core/vec3.hpp>
+#include <xsimd/xsimd.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -37,8 +42,9 @@ class hertz_baseline {
 
   hertz_baseline(const std::vector<vec3>& x, const std::vector<double>& r, double density,
                  pair_constants particle, pair_constants wall, std::vector<plane> walls,
-                 vec3 gravity, double dt, double skin)
-      : x_(x),
+                 vec3 gravity, double dt, double skin, bool lanes = false)
+      : lanes_(lanes),
+        x_(x),
         v_(x.size(), vec3::Zero()),
         w_(v_),
         f_(v_),
@@ -153,6 +159,37 @@ class hertz_baseline {
       t_[i].setZero();
     }
     touching_ = 0;
+    if (lanes_)
+      pair_forces_in_lanes(h);
+    else
+      pair_forces(h);
+    for (wall_list& wl : walls_) {
+      wl.force.setZero();
+      wl.torque.setZero();
+      for (std::size_t k = 0; k < wl.element.size(); ++k) {
+        const std::uint32_t e = wl.element[k];
+        const double overlap = r_[e] - (x_[e] - wl.p.point).dot(wl.p.normal);
+        if (overlap <= 0) {
+          wl.spring[k].setZero();
+          continue;
+        }
+        ++touching_;
+        const vec3 nrm = -wl.p.normal;
+        const vec3 arm = (r_[e] - 0.5 * overlap) * nrm;
+        const vec3 force = hertz_mindlin(nrm, overlap, v_[e] + w_[e].cross(arm),
+                                         v_drift_[e] + w_drift_[e].cross(arm), h, r_[e],
+                                         1 / inv_m_[e], pw_, wl.spring[k]);
+        f_[e] += force;
+        t_[e] += arm.cross(force);
+        wl.force -= force;
+        wl.torque -= (x_[e] + arm).cross(force);
+      }
+    }
+  }
+
+  /// The sphere-sphere loads, one contact at a time.
+  void pair_forces(double h) {
+    const std::size_t n = x_.size();
     for (std::uint32_t i = 0; i < n; ++i) {
       const vec3 xi = x_[i], vi = v_[i], wi = w_[i], vdi = v_drift_[i], wdi = w_drift_[i];
       const double ri = r_[i];
@@ -186,28 +223,170 @@ class hertz_baseline {
       f_[i] += fi;
       t_[i] += ti;
     }
-    for (wall_list& wl : walls_) {
-      wl.force.setZero();
-      wl.torque.setZero();
-      for (std::size_t k = 0; k < wl.element.size(); ++k) {
-        const std::uint32_t e = wl.element[k];
-        const double overlap = r_[e] - (x_[e] - wl.p.point).dot(wl.p.normal);
-        if (overlap <= 0) {
-          wl.spring[k].setZero();
+  }
+
+  using batch = xsimd::batch<double>;
+  static constexpr std::size_t width = batch::size;
+  /// Touching pairs waiting for their batch, one per lane, each vector component by component.
+  struct lane_buffer {
+    std::size_t count = 0;
+    std::uint32_t i[width], j[width], slot[width];
+    alignas(64) double d[3][width], d2[width], ri[width], rj[width], mass_sum[width];
+    alignas(64) double vi[3][width], wi[3][width], vj[3][width], wj[3][width];
+    alignas(64) double vdi[3][width], wdi[3][width], vdj[3][width], wdj[3][width];
+    alignas(64) double spring[3][width];
+    std::uint32_t row = UINT32_MAX;
+    vec3 fi = vec3::Zero(), ti = vec3::Zero();
+  };
+  struct lanes3 {
+    batch x, y, z;
+  };
+  static void put(double (&a)[3][width], std::size_t l, const vec3& v) {
+    a[0][l] = v.x();
+    a[1][l] = v.y();
+    a[2][l] = v.z();
+  }
+  static lanes3 load(const double (&a)[3][width]) {
+    return {batch::load_aligned(a[0]), batch::load_aligned(a[1]), batch::load_aligned(a[2])};
+  }
+  static void store(const lanes3& v, double (&a)[3][width]) {
+    v.x.store_aligned(a[0]);
+    v.y.store_aligned(a[1]);
+    v.z.store_aligned(a[2]);
+  }
+  static batch dot(const lanes3& a, const lanes3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+  static lanes3 cross(const lanes3& a, const lanes3& b) {
+    return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+  }
+  static lanes3 scaled(const batch& s, const lanes3& v) { return {s * v.x, s * v.y, s * v.z}; }
+  static lanes3 plus(const lanes3& a, const lanes3& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+  static lanes3 minus(const lanes3& a, const lanes3& b) {
+    return {a.x - b.x, a.y - b.y, a.z - b.z};
+  }
+  static lanes3 chosen(const xsimd::batch_bool<double>& c, const lanes3& a, const lanes3& b) {
+    return {xsimd::select(c, a.x, b.x), xsimd::select(c, a.y, b.y), xsimd::select(c, a.z, b.z)};
+  }
+
+  /// The sphere-sphere loads, a batch of touching pairs at a time.
+  void pair_forces_in_lanes(double h) {
+    const std::uint32_t n = static_cast<std::uint32_t>(x_.size());
+    lane_buffer b;
+    for (std::uint32_t i = 0; i < n; ++i) {
+      const vec3 xi = x_[i];
+      const double ri = r_[i];
+      for (std::uint32_t s = row_[i]; s < row_[i + 1]; ++s) {
+        const std::uint32_t j = nbr_[s];
+        const vec3 d = x_[j] - xi;
+        const double reach = ri + r_[j], dist2 = d.squaredNorm();
+        if (dist2 >= reach * reach) {
+          spring_[s].setZero();
           continue;
         }
         ++touching_;
-        const vec3 nrm = -wl.p.normal;
-        const vec3 arm = (r_[e] - 0.5 * overlap) * nrm;
-        const vec3 force = hertz_mindlin(nrm, overlap, v_[e] + w_[e].cross(arm),
-                                         v_drift_[e] + w_drift_[e].cross(arm), h, r_[e],
-                                         1 / inv_m_[e], pw_, wl.spring[k]);
-        f_[e] += force;
-        t_[e] += arm.cross(force);
-        wl.force -= force;
-        wl.torque -= (x_[e] + arm).cross(force);
+        if (b.count == width) evaluate_lanes(b, h);
+        const std::size_t l = b.count++;
+        b.i[l] = i;
+        b.j[l] = j;
+        b.slot[l] = s;
+        put(b.d, l, d);
+        b.d2[l] = dist2;
+        b.ri[l] = ri;
+        b.rj[l] = r_[j];
+        b.mass_sum[l] = inv_m_[i] + inv_m_[j];
+        put(b.vi, l, v_[i]);
+        put(b.wi, l, w_[i]);
+        put(b.vj, l, v_[j]);
+        put(b.wj, l, w_[j]);
+        put(b.vdi, l, v_drift_[i]);
+        put(b.wdi, l, w_drift_[i]);
+        put(b.vdj, l, v_drift_[j]);
+        put(b.wdj, l, w_drift_[j]);
+        put(b.spring, l, spring_[s]);
       }
     }
+    if (b.count > 0) evaluate_lanes(b, h);
+    if (b.row != UINT32_MAX) {
+      f_[b.row] += b.fi;
+      t_[b.row] += b.ti;
+    }
+  }
+
+  /// Hertz-Mindlin on the buffered pairs (lanes past count repeat the first pair), the springs
+  /// written back, the loads added in candidate order with each row's own sum added last.
+  void evaluate_lanes(lane_buffer& b, double h) {
+    for (std::size_t l = b.count; l < width; ++l) {
+      for (auto* a : {&b.d, &b.vi, &b.wi, &b.vj, &b.wj, &b.vdi, &b.wdi, &b.vdj, &b.wdj, &b.spring})
+        for (int k = 0; k < 3; ++k) (*a)[k][l] = (*a)[k][0];
+      for (auto* a : {&b.d2, &b.ri, &b.rj, &b.mass_sum}) (*a)[l] = (*a)[0];
+    }
+    const pair_constants& c = pp_;
+    const batch ri = batch::load_aligned(b.ri), rj = batch::load_aligned(b.rj);
+    const batch mass_sum = batch::load_aligned(b.mass_sum);
+    const batch dist = xsimd::sqrt(batch::load_aligned(b.d2)), reach = ri + rj;
+    const batch overlap = reach - dist, q = 1.0 / (dist * reach * mass_sum);
+    const lanes3 n = scaled(reach * mass_sum * q, load(b.d));
+    const batch li = ri - 0.5 * overlap, lj = rj - 0.5 * overlap;
+    const lanes3 wj = load(b.wj), wdj = load(b.wdj);
+    const lanes3 v_rel = plus(minus(load(b.vi), load(b.vj)),
+                              cross(plus(scaled(li, load(b.wi)), scaled(lj, wj)), n));
+    const lanes3 v_drift = plus(minus(load(b.vdi), load(b.vdj)),
+                                cross(plus(scaled(li, load(b.wdi)), scaled(lj, wdj)), n));
+    const batch radius = ri * rj * dist * mass_sum * q, mass = dist * reach * q;
+    // Hertz-Mindlin, as hertz_mindlin() above, its branches as lane-wise selections.
+    const batch vn = dot(v_rel, n);
+    const lanes3 vt = minus(v_rel, scaled(vn, n));
+    const batch a = xsimd::sqrt(radius * overlap);
+    const batch sn = 2 * c.effective_young * a, st = 8 * c.effective_shear * a;
+    const batch root = xsimd::sqrt(sn * mass);
+    const batch pushed = 2.0 / 3.0 * sn * overlap + c.normal_damping * root * vn;
+    const batch fn = xsimd::select(pushed > 0.0, pushed, batch(0.0));
+    lanes3 spring = load(b.spring);
+    const batch before = dot(spring, spring);
+    const auto wound = before != 0.0;
+    const batch along = dot(spring, n);
+    spring = minus(spring, scaled(along, n));
+    const batch share = along * along / xsimd::select(wound, before, batch(1.0));
+    const batch series =
+        1.0 + share * (1.0 / 2 + share * (3.0 / 8 + share * (5.0 / 16 + share * (35.0 / 128))));
+    const batch after = dot(spring, spring);
+    const auto rescaled = after > 0.0;
+    const batch by_root = xsimd::sqrt(before / xsimd::select(rescaled, after, batch(1.0)));
+    const batch scale = xsimd::select(share < 1e-4, series,
+                                      xsimd::select(rescaled, by_root, batch(1.0)));
+    spring = chosen(wound, scaled(scale, spring), load(b.spring));
+    spring = plus(spring, scaled(batch(h), minus(v_drift, scaled(dot(v_drift, n), n))));
+    lanes3 ft = minus(scaled(-c.tangential_damping * (2 * c.shear_young_root * root), vt),
+                      scaled(st, spring));
+    const batch limit = c.friction * fn, ft2 = dot(ft, ft);
+    const auto sliding = ft2 > limit * limit;
+    const lanes3 capped = scaled(limit / xsimd::sqrt(xsimd::select(sliding, ft2, batch(1.0))), ft);
+    ft = chosen(sliding, capped, ft);
+    spring = chosen(sliding, scaled(-1.0 / st, capped), spring);
+    const lanes3 force = minus(ft, scaled(fn, n));
+    const lanes3 turn = cross(n, force);
+    alignas(64) double f[3][width], ti[3][width], tj[3][width];
+    store(force, f);
+    store(scaled(li, turn), ti);
+    store(scaled(-lj, turn), tj);
+    store(spring, b.spring);
+    for (std::size_t l = 0; l < b.count; ++l) {
+      spring_[b.slot[l]] = {b.spring[0][l], b.spring[1][l], b.spring[2][l]};
+      if (b.i[l] != b.row) {
+        if (b.row != UINT32_MAX) {
+          f_[b.row] += b.fi;
+          t_[b.row] += b.ti;
+        }
+        b.row = b.i[l];
+        b.fi.setZero();
+        b.ti.setZero();
+      }
+      const vec3 fl(f[0][l], f[1][l], f[2][l]);
+      b.fi += fl;
+      b.ti += vec3(ti[0][l], ti[1][l], ti[2][l]);
+      f_[b.j[l]] -= fl;
+      t_[b.j[l]] -= vec3(tj[0][l], tj[1][l], tj[2][l]);
+    }
+    b.count = 0;
   }
 
   /// Linked cells of edge 2 r_max + skin over the bounding box, rows of j > i sorted, springs
@@ -280,6 +459,7 @@ class hertz_baseline {
     x_ref_ = x_;
   }
 
+  bool lanes_;
   std::vector<vec3> x_, v_, w_, f_, t_, f_prev_, t_prev_, v_drift_, w_drift_, x_ref_;
   std::vector<double> r_, inv_m_, inv_i_;
   std::vector<std::uint32_t> row_, nbr_;

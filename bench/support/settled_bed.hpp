@@ -65,7 +65,8 @@ void settle(Sim& sim, double least, double most) {
 /// The hand-written baseline holding the bed, with the composed simulator's constants (pair
 /// coefficients, time step, skin, gravity) read from `sim`.
 template <class Sim>
-hertz_baseline baseline_for(const bed& b, const bed_materials& m, const Sim& sim) {
+hertz_baseline baseline_for(const bed& b, const bed_materials& m, const Sim& sim,
+                            bool lanes = false) {
   const auto& pp = sim.pairs()(m.glass.index, m.glass.index);
   const auto& pw = sim.pairs()(m.glass.index, m.wall.index);
   const std::vector<hertz_baseline::plane> walls{{{0, 0, 0}, {0, 0, 1}},
@@ -75,7 +76,7 @@ hertz_baseline baseline_for(const bed& b, const bed_materials& m, const Sim& sim
                                                  {{0, b.box, 0}, {0, -1, 0}}};
   return hertz_baseline(b.position, b.radius, 2500, hertz_baseline::constants_of(pp.contact),
                         hertz_baseline::constants_of(pw.contact), walls, sim.gravity(),
-                        sim.time_step(), sim.skin());
+                        sim.time_step(), sim.skin(), lanes);
 }
 
 inline bed settle_bed(std::size_t n) {

@@ -12,12 +12,17 @@ namespace {
 
 using namespace pebble;
 
-}  // namespace
+struct in_lanes : test::bundle<> {
+  static constexpr bool vector_contacts = true;
+};
 
-TEST_CASE("the hand-written Hertz-Mindlin baseline reproduces the composed simulator") {
+/// The pour run by the composed simulator of bundle Cfg and by the baseline, the pair contacts of
+/// both in lanes or of both one at a time.
+template <class Cfg>
+void check_baseline_matches() {
   const test::glass_and_wall m({.restitution = 0.5, .friction = 0.4},
                                {.restitution = 0.3, .friction = 0.6});
-  simulation<test::bundle<>> sim(m.mats);
+  simulation<Cfg> sim(m.mats);
   const double box = 0.06;
   const std::vector<bench::hertz_baseline::plane> walls{{{0, 0, 0}, {0, 0, 1}},
                                                         {{0, 0, 0}, {1, 0, 0}},
@@ -43,7 +48,7 @@ TEST_CASE("the hand-written Hertz-Mindlin baseline reproduces the composed simul
   const auto& pw = sim.pairs()(m.glass.index, m.steel.index);
   bench::hertz_baseline base(x, r, 2500, bench::hertz_baseline::constants_of(pp.contact),
                              bench::hertz_baseline::constants_of(pw.contact), walls, sim.gravity(),
-                             sim.time_step(), sim.skin());
+                             sim.time_step(), sim.skin(), Cfg::vector_contacts);
   std::size_t touching_steps = 0;
   int first_difference = -1;
   for (int k = 1; k <= 12000 && first_difference < 0; ++k) {
@@ -57,11 +62,23 @@ TEST_CASE("the hand-written Hertz-Mindlin baseline reproduces the composed simul
   }
   REQUIRE(touching_steps > 3000);  // a pour with many contacts, not free fall
   // Same arithmetic in the same order: the trajectories agree to the last bit at every step,
-  // and so do the loads on the walls.
+  // and so do the loads on the walls. (In lanes, the hand-written and the composed code may be
+  // contracted into fused multiply-adds differently where the build has them; this suite runs
+  // in the portable build, which has none.)
   CHECK(first_difference == -1);
   for (std::uint32_t k = 0; k < walls.size(); ++k) {
     CHECK(sim.wall_force(wall_id<wall::plane>{k}) == base.wall_force(k));
     CHECK(sim.wall_torque(wall_id<wall::plane>{k}, vec3::Zero()) == base.wall_torque(k));
   }
   CHECK(base.wall_force(0).z() < 0);  // the floor carries the bed
+}
+
+}  // namespace
+
+TEST_CASE("the hand-written Hertz-Mindlin baseline reproduces the composed simulator") {
+  check_baseline_matches<test::bundle<>>();
+}
+
+TEST_CASE("the hand-written vector baseline reproduces the composed vector simulator") {
+  check_baseline_matches<in_lanes>();
 }

@@ -96,7 +96,7 @@ struct lane_vec3 {
   // The sums are ordered as Eigen orders them for a 3-vector, (a0 b0 + a1 b1) + a2 b2.
   B dot(const lane_vec3& o) const noexcept { return c[0] * o.c[0] + c[1] * o.c[1] + c[2] * o.c[2]; }
   B squaredNorm() const noexcept { return dot(*this); }
-  B norm() const noexcept { return xsimd::sqrt(squaredNorm()); }
+  B norm() const noexcept { return sqrt(squaredNorm()); }  // the number type's own, by ADL
   lane_vec3 cross(const lane_vec3& o) const noexcept {
     return {{c[1] * o.c[2] - c[2] * o.c[1], c[2] * o.c[0] - c[0] * o.c[2],
              c[0] * o.c[1] - c[1] * o.c[0]}};
