@@ -31,6 +31,8 @@ pebble_add_benchmark(bench_lammps_scene_lanes SOURCES lammps/scene.cpp)
 target_compile_definitions(bench_lammps_scene_lanes PRIVATE PEBBLE_BENCH_LANES=true)
 # One thread against two on the settled beds.
 pebble_add_benchmark(bench_threads SOURCES threads.cpp)
+# The sphere body pass on arrays of 3-vectors against component arrays, scalar and in lanes.
+pebble_add_benchmark(bench_body_layout SOURCES body_layout.cpp)
 # Operations and bytes of a particle-step of the settled bed, and the rates both paths reach.
 pebble_add_benchmark(bench_operation_count SOURCES operation_count.cpp)
 # Spheres against clumps at the same bulk volume of material.

@@ -72,14 +72,22 @@ template <>
 struct vector_of<counted> {
   using type = lane_vec3<counted>;
 };
-inline counted choose(bool c, counted yes, counted no) noexcept { return c ? yes : no; }
+inline counted choose(bool c, counted yes, counted no) noexcept {
+  return c ? yes : no;
+}
 inline lane_vec3<counted> choose(bool c, const lane_vec3<counted>& yes,
                                  const lane_vec3<counted>& no) noexcept {
   return c ? yes : no;
 }
-inline counted max(counted a, counted b) noexcept { return a < b ? b : a; }
-inline counted min(counted a, counted b) noexcept { return b < a ? b : a; }
-inline counted sqrt(counted a) noexcept { return counting::sqrt(a); }
+inline counted max(counted a, counted b) noexcept {
+  return a < b ? b : a;
+}
+inline counted min(counted a, counted b) noexcept {
+  return b < a ? b : a;
+}
+inline counted sqrt(counted a) noexcept {
+  return counting::sqrt(a);
+}
 template <class F>
 counted each(counted a, F&& f) noexcept {
   return {f(a.v)};
@@ -113,8 +121,8 @@ counting::tally pair_contact_operations(const Contact& law, const Rolling& model
   const double ri = 0.005, rj = 0.0048, overlap = 2e-6;
   const vec3 d = (ri + rj - overlap) * n;
   const auto c = [](const vec3& v) { return cvec{{v.x(), v.y(), v.z()}}; };
-  const cvec offset = c(d), zero = cvec::Zero(), vi = c({1e-3, 0, -2e-3}),
-             wi = c({0.1, 0.2, -0.1}), vj = c({0, 1e-3, 0}), wj = c({-0.2, 0, 0.1});
+  const cvec offset = c(d), zero = cvec::Zero(), vi = c({1e-3, 0, -2e-3}), wi = c({0.1, 0.2, -0.1}),
+             vj = c({0, 1e-3, 0}), wj = c({-0.2, 0, 0.1});
   const counted d2 = d.squaredNorm(), cri = ri, crj = rj, mass_sum = 1 / 1.3e-3 + 1 / 1.2e-3,
                 share = 40.0;
   contact_history<Contact, Rolling, counted> history{};
@@ -208,18 +216,20 @@ int main(int argc, char** argv) {
   std::printf("settled bed of %zu spheres, Hertz-Mindlin, no rolling, velocity Verlet\n", n);
   std::printf("per body: %.2f list candidates, %.2f pair contacts, %.2f wall contacts\n",
               candidates, pairs, walls);
-  std::printf("one sticking contact: %llu additions, %llu multiplications, %llu divisions, %llu "
-              "square roots: %llu flops\n",
-              static_cast<unsigned long long>(pair.add), static_cast<unsigned long long>(pair.mul),
-              static_cast<unsigned long long>(pair.div), static_cast<unsigned long long>(pair.root),
-              static_cast<unsigned long long>(pair.flops()));
-  std::printf("per particle-step: %.0f flops (body pass %.0f, candidate tests %.0f, contacts %.0f), "
-              "%.0f bytes\n",
-              flops, body_flops, candidates * candidate_flops, (pairs + walls) * contact_flops,
-              bytes);
+  std::printf(
+      "one sticking contact: %llu additions, %llu multiplications, %llu divisions, %llu "
+      "square roots: %llu flops\n",
+      static_cast<unsigned long long>(pair.add), static_cast<unsigned long long>(pair.mul),
+      static_cast<unsigned long long>(pair.div), static_cast<unsigned long long>(pair.root),
+      static_cast<unsigned long long>(pair.flops()));
+  std::printf(
+      "per particle-step: %.0f flops (body pass %.0f, candidate tests %.0f, contacts %.0f), "
+      "%.0f bytes\n",
+      flops, body_flops, candidates * candidate_flops, (pairs + walls) * contact_flops, bytes);
   for (const auto& [name, t] : {std::pair{"scalar", ts}, std::pair{"lanes", tl}})
-    std::printf("%s path: %.1f ns per particle-step (median of %d rounds): %.2f Gflop/s, %.2f "
-                "GB/s\n",
-                name, t * 1e9, rounds, flops / t * 1e-9, bytes / t * 1e-9);
+    std::printf(
+        "%s path: %.1f ns per particle-step (median of %d rounds): %.2f Gflop/s, %.2f "
+        "GB/s\n",
+        name, t * 1e9, rounds, flops / t * 1e-9, bytes / t * 1e-9);
   return 0;
 }

@@ -11,13 +11,13 @@
 // (vector_contacts), written out by hand on xsimd batches: the touching pairs compacted into a
 // buffer of lanes, the force law on the batch, the loads added lane by lane in candidate order.
 #include <pebble/core/vec3.hpp>
-#include <xsimd/xsimd.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <stdexcept>
 #include <vector>
+#include <xsimd/xsimd.hpp>
 
 namespace pebble::bench {
 
@@ -327,8 +327,8 @@ class hertz_baseline {
     const lanes3 n = scaled(reach * mass_sum * q, load(b.d));
     const batch li = ri - 0.5 * overlap, lj = rj - 0.5 * overlap;
     const lanes3 wj = load(b.wj), wdj = load(b.wdj);
-    const lanes3 v_rel = plus(minus(load(b.vi), load(b.vj)),
-                              cross(plus(scaled(li, load(b.wi)), scaled(lj, wj)), n));
+    const lanes3 v_rel =
+        plus(minus(load(b.vi), load(b.vj)), cross(plus(scaled(li, load(b.wi)), scaled(lj, wj)), n));
     const lanes3 v_drift = plus(minus(load(b.vdi), load(b.vdj)),
                                 cross(plus(scaled(li, load(b.wdi)), scaled(lj, wdj)), n));
     const batch radius = ri * rj * dist * mass_sum * q, mass = dist * reach * q;
@@ -351,8 +351,8 @@ class hertz_baseline {
     const batch after = dot(spring, spring);
     const auto rescaled = after > 0.0;
     const batch by_root = xsimd::sqrt(before / xsimd::select(rescaled, after, batch(1.0)));
-    const batch scale = xsimd::select(share < 1e-4, series,
-                                      xsimd::select(rescaled, by_root, batch(1.0)));
+    const batch scale =
+        xsimd::select(share < 1e-4, series, xsimd::select(rescaled, by_root, batch(1.0)));
     spring = chosen(wound, scaled(scale, spring), load(b.spring));
     spring = plus(spring, scaled(batch(h), minus(v_drift, scaled(dot(v_drift, n), n))));
     lanes3 ft = minus(scaled(-c.tangential_damping * (2 * c.shear_young_root * root), vt),
