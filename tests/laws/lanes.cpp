@@ -37,13 +37,16 @@ template <class Sim, class Random>
 void add_body(Sim& sim, material_id m, const vec3& x, const vec3& v, const vec3& w, Random& u) {
   const vec3 axis = vec3(u() - 0.5, u() - 0.5, u() - 0.5).normalized();
   const double angle = 6 * u();
-  if constexpr (std::is_same_v<shape::PEBBLE_TEST_SHAPE, shape::axisymmetric_clump>)
-    sim.add(shape::axisymmetric_clump("rod", {{0, 0.003}, {0.004, 0.004}, {0.008, 0.0025}}), m, x,
-            vec3(Eigen::AngleAxisd(angle, axis) * vec3::UnitX()), v, w);
-  else
-    sim.add(shape::clump("ell",
-                         {{{0, 0, 0}, 0.003}, {{0.005, 0, 0}, 0.003}, {{0, 0.004, 0.001}, 0.0025}}),
-            m, x, Eigen::Quaterniond(Eigen::AngleAxisd(angle, axis)), v, w);
+  // One shape for every body: a general clump's mass properties take a volume integration.
+  if constexpr (std::is_same_v<shape::PEBBLE_TEST_SHAPE, shape::axisymmetric_clump>) {
+    static const shape::axisymmetric_clump rod("rod",
+                                               {{0, 0.003}, {0.004, 0.004}, {0.008, 0.0025}});
+    sim.add(rod, m, x, vec3(Eigen::AngleAxisd(angle, axis) * vec3::UnitX()), v, w);
+  } else {
+    static const shape::clump ell(
+        "ell", {{{0, 0, 0}, 0.003}, {{0.005, 0, 0}, 0.003}, {{0, 0.004, 0.001}, 0.0025}});
+    sim.add(ell, m, x, Eigen::Quaterniond(Eigen::AngleAxisd(angle, axis)), v, w);
+  }
 }
 #else
 using products = test::product_for<contact::PEBBLE_TEST_CONTACT>;
