@@ -20,10 +20,10 @@ function(pebble_strict_warnings target)
                                            -Wno-sign-conversion -Werror)
   if(PEBBLE_ARCH AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND
      CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
-    # GCC 12 reports _mm512_undefined_pd() and its kin in its own AVX-512 headers as maybe
-    # uninitialised once they are inlined into Eigen's code; those values are meant to be
-    # undefined.
-    target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized)
+    # GCC 12 reports _mm512_undefined_pd() and its kin in its own AVX-512 headers as (maybe)
+    # uninitialised once they are inlined into Eigen's or xsimd's code; those values are meant
+    # to be undefined.
+    target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized -Wno-uninitialized)
   endif()
 endfunction()
 
