@@ -132,9 +132,10 @@ counting::tally pair_contact_operations(const Contact& law, const Rolling& model
   else
     history.contact.spring.displacement = c(1e-8 * n.cross(vec3::UnitX()));
   counting::operations = {};
-  const auto [frame, levers] = detail::pair_contact_of<Rolling, true, true>(
-      detail::pair_state<counted>{offset, d2, cri, crj, mass_sum, zero, zero, zero, vi, wi, vj, wj,
-                                  vi, wi, vj, wj, share, share});
+  const detail::pair_normal<counted> g = detail::normal_of_pair(offset, d2, cri, crj, mass_sum);
+  const auto levers = detail::levers_of_pair<true>(g, cri, crj, zero, zero, zero);
+  const auto frame =
+      detail::frame_of_pair<Rolling, true>(g, levers, vi, wi, vj, wj, vi, wi, vj, wj, share, share);
   const auto loads = detail::resolve_contact<true>(law, model, frame, p, history, {1e-6, 1e-6});
   auto [torque_on_i, taken_from_j] = levers.torques(loads.force_on_i);
   cvec force_i = zero, torque_i = zero, force_j = zero, torque_j = zero;

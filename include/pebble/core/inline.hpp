@@ -5,6 +5,7 @@
 // assignment inside it, out of line; a call then forces the contact frame into memory and keeps
 // alive the fields a policy never reads. Inlined, they vanish: "zero overhead for what is not
 // chosen" rests on this. Measured in docs/benchmarks.md.
+
 #if defined(__GNUC__) || defined(__clang__)
 #define PEBBLE_HOT [[gnu::flatten]]
 #else

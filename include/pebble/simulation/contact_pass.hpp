@@ -182,14 +182,47 @@ class contact_pass {
           continue;
         }
         const std::uint32_t bj = bodies.body_of(ej);
+        // The frame as pair_frame.hpp builds it, spelled out here so that it stays in registers.
+        const double reach = ri + rj, distance = std::sqrt(gap.distance2);
+        const double overlap = reach - distance;
+        if (violation) note_overlap(*violation, bi, bj, overlap, std::min(ri, rj));
+        // 1/distance, R* = r_i r_j / reach and m* = 1 / (1/m_i + 1/m_j) from one division.
         const double mass_sum = inv_mi + bodies.inverse_mass[bj];
-        const double share_j = rolling_share(shares, bj);
-        const auto [frame, levers] =
-            pair_contact_of<Rolling, SingleElement, SeparateDrift>(pair_state<double>{
-                gap.offset, gap.distance2, ri, rj, mass_sum, xi, centre_i, bodies.position[bj], vi,
-                wi, bodies.velocity[bj], bodies.angular_velocity[bj], drift_vi, drift_wi,
-                drift_velocity(drift, bj), drift_spin(drift, bj), share_i, share_j});
-        if (violation) note_overlap(*violation, bi, bj, frame.overlap, std::min(ri, rj));
+        const double reciprocal = 1 / (distance * reach * mass_sum);
+        const vec3 n = gap.offset * (reach * mass_sum * reciprocal);
+        const levers_type levers = [&]() -> levers_type {
+          if constexpr (SingleElement) {
+            return {n, ri - 0.5 * overlap, rj - 0.5 * overlap};
+          } else {
+            const vec3 arm_i = element_arm(xi, centre_i, ri, overlap, n);
+            return {arm_i, (centre_i + arm_i) - bodies.position[bj]};
+          }
+        }();
+        const vec3& wj = bodies.angular_velocity[bj];
+        contact_frame frame{n,
+                            overlap,
+                            levers.relative_velocity(vi, wi, bodies.velocity[bj], wj),
+                            vec3{},
+                            ri * rj * distance * mass_sum * reciprocal,
+                            distance * reach * reciprocal,
+                            wi,
+                            wj,
+                            vec3{},
+                            vec3{},
+                            0.0,
+                            0.0,
+                            0.0};
+        if constexpr (rolling::uses_contact_counts<Rolling>)
+          frame.shared_inverse_inertia = 2 * std::max(share_i, shares[bj]);
+        if constexpr (rolling::uses_arm_lengths<Rolling>)
+          std::tie(frame.arm_length_i, frame.arm_length_j) = levers.arm_lengths();
+        if constexpr (SeparateDrift) {
+          const vec3& drift_wj = drift[bj].angular_velocity;
+          frame.drift_velocity =
+              levers.relative_velocity(drift_vi, drift_wi, drift[bj].velocity, drift_wj);
+          frame.drift_angular_velocity_i = drift_wi;
+          frame.drift_angular_velocity_j = drift_wj;
+        }
         touching(slot, frame, levers, pairs_of_i[bodies.material[bj]], bi, bj, force_i, torque_i);
       }
       row_done(bi, force_i, torque_i);

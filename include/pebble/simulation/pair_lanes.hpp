@@ -211,10 +211,12 @@ class pair_lanes {
     const batch distance2 = b.distance2.load(), radius_i = b.radius_i.load(),
                 radius_j = b.radius_j.load(), mass_sum = b.mass_sum.load(),
                 share_i = b.share_i.load(), share_j = b.share_j.load();
-    const auto [frame, lever] = pair_contact_of<Rolling, SingleElement, SeparateDrift>(
-        pair_state<batch>{offset, distance2, radius_i, radius_j, mass_sum, element_i, centre_i,
-                          centre_j, velocity_i, spin_i, velocity_j, spin_j, drift_velocity_i,
-                          drift_spin_i, drift_velocity_j, drift_spin_j, share_i, share_j});
+    const pair_normal<batch> g = normal_of_pair(offset, distance2, radius_i, radius_j, mass_sum);
+    const levers lever =
+        levers_of_pair<SingleElement>(g, radius_i, radius_j, element_i, centre_i, centre_j);
+    const basic_contact_frame<batch> frame = frame_of_pair<Rolling, SeparateDrift>(
+        g, lever, velocity_i, spin_i, velocity_j, spin_j, drift_velocity_i, drift_spin_i,
+        drift_velocity_j, drift_spin_j, share_i, share_j);
     lane_history history = gather(b, pair_list);
     const basic_contact_loads<batch> loads =
         resolve_contact<SeparateDrift>(law, model, frame, *b.constants, history, step);
