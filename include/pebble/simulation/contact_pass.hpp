@@ -129,14 +129,6 @@ class contact_pass {
     vec3 arm, point, wall_velocity;
   };
 
-  template <class Bodies>
-  static const state::drift_motion* drift_of([[maybe_unused]] const Bodies& bodies) noexcept {
-    if constexpr (SeparateDrift)
-      return bodies.drift_motions();
-    else
-      return nullptr;
-  }
-
   /// Lever arm from a body centre to the contact point x_c = x_e + (r_e - delta/2) n of its
   /// element e. A sphere's element centre is its body centre, so its arm is (r - delta/2) n
   /// exactly; written generally, x_e - X would cost a subtraction that floating point cannot
@@ -161,7 +153,7 @@ class contact_pass {
                   Apart&& apart, Touching&& touching, RowDone&& row_done) const noexcept {
     const auto& x = bodies.element_positions();
     const auto& r = bodies.element_radii();
-    [[maybe_unused]] const state::drift_motion* drift = drift_of(bodies);
+    [[maybe_unused]] const state::drift_motion* drift = drift_of<SeparateDrift>(bodies);
     for (std::uint32_t ei = rows.first; ei < rows.last; ++ei) {
       const std::uint32_t begin = pair_list.row_begin(ei), end = pair_list.row_end(ei);
       if (begin == end) continue;
@@ -314,7 +306,7 @@ class contact_pass {
     if constexpr (rolling::uses_contact_counts<Rolling>) frame.shared_inverse_inertia = shares[b];
     if constexpr (rolling::uses_arm_lengths<Rolling>) frame.arm_length_i = arm.norm();
     if constexpr (SeparateDrift) {
-      const state::drift_motion* drift = drift_of(bodies);
+      const state::drift_motion* drift = drift_of<SeparateDrift>(bodies);
       frame.drift_velocity =
           drift[b].velocity + drift[b].angular_velocity.cross(arm) - wall_velocity;
       frame.drift_angular_velocity_i = drift[b].angular_velocity;

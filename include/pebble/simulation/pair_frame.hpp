@@ -10,11 +10,21 @@
 #include <pebble/detail/contact_kernel.hpp>
 #include <pebble/rolling/geometry.hpp>
 #include <pebble/simulation/contact_levers.hpp>
+#include <pebble/state/sphere_bodies.hpp>
 
 #include <tuple>
 #include <type_traits>
 
 namespace pebble::detail {
+
+/// The bodies' velocities of the last drift, or none without SeparateDrift.
+template <bool SeparateDrift, class Bodies>
+const state::drift_motion* drift_of([[maybe_unused]] const Bodies& bodies) noexcept {
+  if constexpr (SeparateDrift)
+    return bodies.drift_motions();
+  else
+    return nullptr;
+}
 
 /// Two element spheres' centre offset x_j - x_i, its square, and whether they overlap: the test
 /// every candidate pair takes before its frame is built.

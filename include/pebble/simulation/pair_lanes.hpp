@@ -50,7 +50,7 @@ class pair_lanes {
                                 const pair_table<Contact, Rolling>& pairs, Note&& note) noexcept {
     const auto& x = bodies.element_positions();
     const auto& r = bodies.element_radii();
-    [[maybe_unused]] const state::drift_motion* drift = drift_of(bodies);
+    [[maybe_unused]] const state::drift_motion* drift = drift_of<SeparateDrift>(bodies);
     buffer lanes{};
     lanes.row_force = vec3::Zero();
     lanes.row_torque = vec3::Zero();
@@ -188,14 +188,6 @@ class pair_lanes {
       row_torque = vec3::Zero();
     }
   };
-
-  template <class Bodies>
-  static const state::drift_motion* drift_of([[maybe_unused]] const Bodies& bodies) noexcept {
-    if constexpr (SeparateDrift)
-      return bodies.drift_motions();
-    else
-      return nullptr;
-  }
 
   /// Evaluates the buffered contacts as one batch, adds their loads and empties the buffer.
   template <bool Commit, class PairList, class Note>
