@@ -2,9 +2,10 @@
 // The contact pass of a load evaluation: every element-element and element-wall contact of a
 // thread's share, through the contact law and rolling model it holds, and the visitor of the
 // touching contacts that observers use. Both walk the contacts with the same two functions
-// (walk_pairs, walk_wall), the only places contact frames are built, so the geometry and
-// kinematics of a contact are written once. The bodies, lists, walls, pair constants, rolling
-// shares, ledger and the share's load target are given to it.
+// (walk_pairs, walk_wall), the places the scalar contact frames are built; with VectorContacts
+// the pair contacts of a step go to the lane kernel (pair_lanes.hpp), whose frames follow the
+// same operations (pair_frame.hpp; the tests hold the two to the bit). The bodies, lists,
+// walls, pair constants, rolling shares, ledger and the share's load target are given to it.
 #include <pebble/core/contact_history.hpp>
 #include <pebble/core/index_range.hpp>
 #include <pebble/core/inline.hpp>
