@@ -5,7 +5,7 @@
 // The candidates of the rows are tested one by one (a distance and a comparison); the touching
 // ones are compacted into a buffer of lanes, stored component by component, together with what
 // their frames are built from. A full buffer, or one whose next contact has other pair
-// constants, is evaluated as a batch: its frames (pair_frame.hpp, the scalar path's builder),
+// constants, is evaluated as a batch: its frames (pair_frame.hpp: the scalar walk's operations),
 // the laws on the gathered histories, the histories scattered back. The loads are then added
 // lane by lane in the order of the candidates, with each row's loads on its own body summed
 // before they are added, as the scalar walk adds them: no two lanes write at once, so there are
