@@ -161,7 +161,11 @@ class contact_pass {
       const std::uint32_t bi = bodies.body_of(ei);
       const vec3 xi = x[ei], centre_i = bodies.position[bi];
       const vec3 vi = bodies.velocity[bi], wi = bodies.angular_velocity[bi];
-      const vec3 drift_vi = drift_velocity(drift, bi), drift_wi = drift_spin(drift, bi);
+      [[maybe_unused]] vec3 drift_vi, drift_wi;
+      if constexpr (SeparateDrift) {
+        drift_vi = drift[bi].velocity;
+        drift_wi = drift[bi].angular_velocity;
+      }
       const double ri = r[ei], inv_mi = bodies.inverse_mass[bi];
       [[maybe_unused]] const double share_i = rolling_share(shares, bi);
       const pair_entry* pairs_of_i = pairs.row(bodies.material[bi]);
@@ -365,23 +369,6 @@ class contact_pass {
       }
     }
   }
-
-  /// Body b's velocities during the last drift; zero, and not read, without SeparateDrift.
-  static const vec3& drift_velocity([[maybe_unused]] const state::drift_motion* drift,
-                                    [[maybe_unused]] std::uint32_t b) noexcept {
-    if constexpr (SeparateDrift)
-      return drift[b].velocity;
-    else
-      return no_motion;
-  }
-  static const vec3& drift_spin([[maybe_unused]] const state::drift_motion* drift,
-                                [[maybe_unused]] std::uint32_t b) noexcept {
-    if constexpr (SeparateDrift)
-      return drift[b].angular_velocity;
-    else
-      return no_motion;
-  }
-  static inline const vec3 no_motion = vec3::Zero();
 
   /// Body b's rolling share, read only for rolling models that use it.
   static double rolling_share(const rolling_shares& shares, std::uint32_t b) noexcept {
