@@ -394,7 +394,7 @@ class contact_pass {
 #if PEBBLE_HAS_LANES
     if constexpr (VectorContacts && !Ledger::enabled)
       return pair_lanes<Contact, Rolling, SingleElement, SeparateDrift>::template evaluate<Commit>(
-          contact_, rolling_, rows, out, step, bodies, shares, pair_list, pairs,
+          contact_, rolling_, rows, out, step, bodies, shares, pair_list, pairs, overlap_limit_,
           [&](std::uint32_t bi, std::uint32_t bj, double overlap, double smaller_radius) {
             note_overlap(violation, bi, bj, overlap, smaller_radius);
           });

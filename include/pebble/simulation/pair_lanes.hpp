@@ -4,13 +4,13 @@
 //
 // The candidates of the rows are tested one by one (a distance and a comparison); the touching
 // ones are compacted into a buffer of lanes, stored component by component, together with what
-// their frames are built from. A full buffer, or one whose next contact has other pair
-// constants, is evaluated as a batch: its frames (pair_frame.hpp: the scalar walk's operations),
-// the laws on the gathered histories, the histories scattered back. The loads are then added
-// lane by lane in the order of the candidates, with each row's loads on its own body summed
-// before they are added, as the scalar walk adds them: no two lanes write at once, so there are
-// no conflicts, and each body's loads receive the same terms in the same order as in the scalar
-// path. Where the lanes compute the scalar operations exactly (no fused multiply-adds that the
+// their frames are built from and their histories. A full buffer, or one whose next contact has
+// other pair constants, is evaluated as a batch: its frames (pair_frame.hpp: the scalar walk's
+// operations), then the laws on the buffered histories. The loads are then added lane by lane
+// in the order of the candidates, each lane's history written back on the way, with each row's
+// loads on its own body summed before they are added, as the scalar walk adds them: no two lanes
+// write at once, so there are no conflicts, and each body's loads receive the same terms in the
+// same order as in the scalar path. Where the lanes compute the scalar operations exactly (no fused multiply-adds that the
 // scalar code lacks), the two paths agree to the bit.
 #include <pebble/core/contact_history.hpp>
 #include <pebble/core/index_range.hpp>
@@ -42,12 +42,14 @@ class pair_lanes {
 
   /// The pair contacts of the rows `rows` with their loads added to `out`, as
   /// contact_pass::evaluate_pairs does in the scalar path; note(body_i, body_j, overlap,
-  /// smaller radius) sees every touching contact's overlap. Returns the touching contacts.
+  /// smaller radius) sees each contact whose overlap exceeds overlap_limit times the smaller
+  /// radius. Returns the touching contacts.
   template <bool Commit, class Bodies, class PairList, class Note>
   static std::uint64_t evaluate(const Contact& law, const Rolling& model, index_range rows,
                                 const load_target& out, load_step step, const Bodies& bodies,
                                 const rolling_shares& shares, PairList& pair_list,
-                                const pair_table<Contact, Rolling>& pairs, Note&& note) noexcept {
+                                const pair_table<Contact, Rolling>& pairs, double overlap_limit,
+                                Note&& note) noexcept {
     const auto& x = bodies.element_positions();
     const auto& r = bodies.element_radii();
     [[maybe_unused]] const state::drift_motion* drift = drift_of<SeparateDrift>(bodies);
@@ -71,14 +73,20 @@ class pair_lanes {
         }
         const std::uint32_t bj = bodies.body_of(ej);
         const pair_entry* p = pairs_of_i + bodies.material[bj];
-        if (lanes.count == width || (lanes.count > 0 && p != lanes.constants))
-          flush<Commit>(law, model, lanes, out, step, pair_list, note);
-        lanes.constants = p;
-        lanes.put(lanes.count++, {ei, bi, bj, slot}, gap, ri, r[ej], bodies, drift, shares);
+        if (p != lanes.constants) [[unlikely]] {
+          if (lanes.count > 0)
+            flush<Commit>(law, model, lanes, out, step, pair_list, overlap_limit, note);
+          lanes.constants = p;
+        }
+        lanes.put(lanes.count, {ei, bi, bj, slot}, gap, ri, r[ej], pair_list.history(slot), bodies,
+                  drift, shares);
         ++touching;
+        if (++lanes.count == width)
+          flush<Commit>(law, model, lanes, out, step, pair_list, overlap_limit, note);
       }
     }
-    if (lanes.count > 0) flush<Commit>(law, model, lanes, out, step, pair_list, note);
+    if (lanes.count > 0)
+      flush<Commit>(law, model, lanes, out, step, pair_list, overlap_limit, note);
     lanes.close_row(out);
     return touching;
   }
@@ -87,9 +95,10 @@ class pair_lanes {
   using lane_history = contact_history<Contact, Rolling, batch>;
   using vector = vec3_of<batch>;
   using levers = pair_levers<batch, SingleElement>;
-  static constexpr std::size_t history_doubles = sizeof(history_type) / sizeof(double);
-  static_assert(std::is_empty_v<history_type> ||
-                    sizeof(lane_history) == width * sizeof(history_type),
+  static constexpr bool has_history = !std::is_empty_v<history_type>;
+  static constexpr std::size_t history_doubles =
+      has_history ? sizeof(history_type) / sizeof(double) : 1;
+  static_assert(!has_history || sizeof(lane_history) == width * sizeof(history_type),
                 "a history in lanes must hold, member for member, a batch where the scalar "
                 "history holds a double");
 
@@ -130,12 +139,15 @@ class pair_lanes {
     lane_components offset, element_i, centre_i, centre_j, velocity_i, spin_i, velocity_j, spin_j,
         drift_velocity_i, drift_spin_i, drift_velocity_j, drift_spin_j;
     lane_values distance2, radius_i, radius_j, mass_sum, share_i, share_j;
+    /// Member m of a scalar history is double m of its bytes and batch m of the lanes'.
+    alignas(64) double history[history_doubles][width];
     std::uint32_t row = UINT32_MAX, row_body = 0;
     vec3 row_force, row_torque;
 
     template <class Bodies>
     void put(std::size_t l, lane_contact c, const element_gap& gap, double ri, double rj,
-             const Bodies& bodies, [[maybe_unused]] const state::drift_motion* drift,
+             [[maybe_unused]] const history_type& stored, const Bodies& bodies,
+             [[maybe_unused]] const state::drift_motion* drift,
              [[maybe_unused]] const rolling_shares& shares) noexcept {
       const std::uint32_t bi = c.body_i, bj = c.body_j;
       which[l] = c;
@@ -163,6 +175,20 @@ class pair_lanes {
         share_i.v[l] = shares[bi];
         share_j.v[l] = shares[bj];
       }
+      if constexpr (has_history) {
+        const auto* bytes = reinterpret_cast<const unsigned char*>(&stored);
+        for (std::size_t m = 0; m < history_doubles; ++m)
+          std::memcpy(&history[m][l], bytes + m * sizeof(double), sizeof(double));
+      }
+    }
+
+    /// Lane l's history written back to its stored place.
+    void write_back(std::size_t l, history_type& stored) const noexcept {
+      if constexpr (has_history) {
+        auto* bytes = reinterpret_cast<unsigned char*>(&stored);
+        for (std::size_t m = 0; m < history_doubles; ++m)
+          std::memcpy(bytes + m * sizeof(double), &history[m][l], sizeof(double));
+      }
     }
 
     /// Lanes past `count` repeat the first contact, so that every lane computes finite values;
@@ -175,6 +201,7 @@ class pair_lanes {
           for (int a = 0; a < 3; ++a) v->c[a][l] = v->c[a][0];
         for (lane_values* v : {&distance2, &radius_i, &radius_j, &mass_sum, &share_i, &share_j})
           v->v[l] = v->v[0];
+        for (auto& member : history) member[l] = member[0];
       }
     }
 
@@ -192,7 +219,8 @@ class pair_lanes {
   /// Evaluates the buffered contacts as one batch, adds their loads and empties the buffer.
   template <bool Commit, class PairList, class Note>
   static void flush(const Contact& law, const Rolling& model, buffer& b, const load_target& out,
-                    load_step step, PairList& pair_list, Note& note) noexcept {
+                    load_step step, PairList& pair_list, double overlap_limit,
+                    Note& note) noexcept {
     b.pad();
     const vector offset = b.offset.load(), element_i = b.element_i.load(),
                  centre_i = b.centre_i.load(), centre_j = b.centre_j.load(),
@@ -209,10 +237,15 @@ class pair_lanes {
     const basic_contact_frame<batch> frame = frame_of_pair<Rolling, SeparateDrift>(
         g, lever, velocity_i, spin_i, velocity_j, spin_j, drift_velocity_i, drift_spin_i,
         drift_velocity_j, drift_spin_j, share_i, share_j);
-    lane_history history = gather(b, pair_list);
+    lane_history history{};
+    if constexpr (has_history)
+      std::memcpy(static_cast<void*>(&history), b.history, sizeof(lane_history));
     const basic_contact_loads<batch> loads =
         resolve_contact<SeparateDrift>(law, model, frame, *b.constants, history, step);
-    if constexpr (Commit) scatter(history, b, pair_list);
+    if constexpr (Commit && has_history)
+      std::memcpy(b.history, static_cast<const void*>(&history), sizeof(lane_history));
+    const batch smaller = lane::min(radius_i, radius_j);
+    if (lane::any(frame.overlap > overlap_limit * smaller)) note_deep(b, frame.overlap, smaller, note);
 
     auto [torque_on_i, taken_from_j] = lever.torques(loads.force_on_i);
     if constexpr (Rolling::active) taken_from_j -= loads.rolling.on_j;
@@ -221,12 +254,9 @@ class pair_lanes {
     torque_i.store(torque_on_i);
     if constexpr (Rolling::active) rolling_i.store(loads.rolling.on_i);
     torque_j.store(taken_from_j);
-    lane_values overlap, smaller;
-    frame.overlap.store_aligned(overlap.v);
-    lane::min(radius_i, radius_j).store_aligned(smaller.v);
     for (std::size_t l = 0; l < b.count; ++l) {
       const lane_contact& c = b.which[l];
-      note(c.body_i, c.body_j, overlap.v[l], smaller.v[l]);
+      if constexpr (Commit) b.write_back(l, pair_list.history(c.slot));
       if (c.row != b.row) {
         b.close_row(out);
         b.row = c.row;
@@ -241,36 +271,16 @@ class pair_lanes {
     b.count = 0;
   }
 
-  /// The histories of the buffered contacts, lane l holding lane l's (padding lanes the first
-  /// one's). Member m of a scalar history is double m of its bytes and batch m of the lanes'.
-  template <class PairList>
-  static lane_history gather(const buffer& b, PairList& pair_list) noexcept {
-    lane_history lanes{};
-    if constexpr (!std::is_empty_v<history_type>) {
-      alignas(64) double transposed[history_doubles][width];
-      for (std::size_t l = 0; l < width; ++l) {
-        double scalar[history_doubles];
-        std::memcpy(scalar, &pair_list.history(b.which[l < b.count ? l : 0].slot),
-                    sizeof(history_type));
-        for (std::size_t m = 0; m < history_doubles; ++m) transposed[m][l] = scalar[m];
-      }
-      std::memcpy(static_cast<void*>(&lanes), transposed, sizeof(lane_history));
-    }
-    return lanes;
-  }
-
-  template <class PairList>
-  static void scatter(const lane_history& lanes, const buffer& b, PairList& pair_list) noexcept {
-    if constexpr (!std::is_empty_v<history_type>) {
-      alignas(64) double transposed[history_doubles][width];
-      std::memcpy(transposed, static_cast<const void*>(&lanes), sizeof(lane_history));
-      for (std::size_t l = 0; l < b.count; ++l) {
-        double scalar[history_doubles];
-        for (std::size_t m = 0; m < history_doubles; ++m) scalar[m] = transposed[m][l];
-        std::memcpy(static_cast<void*>(&pair_list.history(b.which[l].slot)), scalar,
-                    sizeof(history_type));
-      }
-    }
+  /// Hands the lanes' overlaps and smaller radii to note, for the rare batch that has a contact
+  /// deeper than the limit.
+  template <class Note>
+  static void note_deep(const buffer& b, const batch& overlap, const batch& smaller,
+                        Note& note) noexcept {
+    lane_values depth, radius;
+    overlap.store_aligned(depth.v);
+    smaller.store_aligned(radius.v);
+    for (std::size_t l = 0; l < b.count; ++l)
+      note(b.which[l].body_i, b.which[l].body_j, depth.v[l], radius.v[l]);
   }
 };
 
