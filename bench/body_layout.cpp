@@ -1,14 +1,17 @@
 // Whether the sphere bodies' arrays should be stored component by component for lanes
 // (docs/benchmarks.md): the fused body pass of velocity Verlet (state/sphere_bodies.hpp,
-// advance) on 16 000 spheres, written three ways with the same arithmetic per body:
+// advance) on 16 000 spheres, written out with the same arithmetic per body:
 //  - as pebble stores the bodies, arrays of 3-vectors (x y z x y z ...), one body at a time;
 //  - on separate x, y and z arrays, one body at a time (what the compiler makes of it);
-//  - on separate arrays, a batch of bodies per xsimd lane set.
-// The positions, velocities and spins the three compute are the same to the bit (checked below);
+//  - on separate arrays, a batch of bodies per xsimd lane set;
+// and pebble's own two passes on its sphere_bodies: the scalar one and the one in lanes on the
+// arrays of 3-vectors (state/sphere_lanes.hpp, taken with vector_contacts).
+// The positions, velocities and spins all compute are the same to the bit (checked below);
 // only the order of the finiteness checksum's sum differs. Counter body = time per body.
 //
 //   bench_body_layout --benchmark_repetitions=5 --benchmark_enable_random_interleaving=true
 #include <pebble/core/vec3.hpp>
+#include <pebble/state/sphere_lanes.hpp>
 
 #include <benchmark/benchmark.h>
 
@@ -152,6 +155,31 @@ struct separate {
   }
 };
 
+/// pebble's sphere store, filled with the same start.
+struct store : start {
+  pebble::state::sphere_bodies<true> b;
+  std::vector<vec3> reference_positions;
+  store() {
+    b.position = x;
+    b.velocity = v;
+    b.angular_velocity = w;
+    b.force = f;
+    b.torque = t;
+    b.inverse_mass = inverse_mass;
+    b.inverse_inertia = inverse_inertia;
+    b.drifted.motion.resize(bodies);
+    reference_positions = reference;
+  }
+  double advance(const vec3& gravity, bool lanes) {
+    const pebble::index_range all{0, static_cast<std::uint32_t>(bodies)};
+    const auto report =
+        lanes ? pebble::state::advance_in_lanes(b, before, drift_time, after, gravity,
+                                                reference_positions, all)
+              : b.advance(before, drift_time, after, gravity, reference_positions, all);
+    return report.finite ? report.largest_displacement2 : -1;
+  }
+};
+
 const vec3 gravity(0, 0, -9.81);
 
 void arrays_of_vectors(benchmark::State& state) {
@@ -175,22 +203,45 @@ void component_arrays_in_lanes(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(state.iterations() * bodies),
                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
+template <bool Lanes>
+void sphere_bodies(benchmark::State& state) {
+  store b;
+  for (auto _ : state) benchmark::DoNotOptimize(b.advance(gravity, Lanes));
+  state.counters["body"] =
+      benchmark::Counter(static_cast<double>(state.iterations() * bodies),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
 BENCHMARK(arrays_of_vectors);
 BENCHMARK(component_arrays);
 BENCHMARK(component_arrays_in_lanes);
+BENCHMARK(sphere_bodies<false>)->Name("sphere_bodies_scalar");
+BENCHMARK(sphere_bodies<true>)->Name("sphere_bodies_in_lanes");
 
 /// The three layouts must compute the same bodies, or the comparison means nothing.
 const bool checked = [] {
   vectors a;
   separate b{start{}}, c{start{}};
+  store d, e;
   for (int step = 0; step < 10; ++step) {
     a.advance(gravity);
     b.advance(gravity);
     c.advance_in_lanes(gravity);
+    // With fused multiply-adds the two may contract the squared norm differently.
+    const double scalar = d.advance(gravity, false), lanes = e.advance(gravity, true);
+#ifdef __FMA__
+    if (std::abs(lanes - scalar) > 1e-12 * scalar) {
+#else
+    if (lanes != scalar) {
+#endif
+      std::fprintf(stderr, "body_layout: pebble's two passes report different displacements\n");
+      std::exit(1);
+    }
   }
   for (std::size_t i = 0; i < bodies; ++i)
     if (a.x[i] != b.x.at(i) || a.x[i] != c.x.at(i) || a.v[i] != c.v.at(i) || a.w[i] != c.w.at(i) ||
-        a.drift_w[i] != c.drift_w.at(i)) {
+        a.drift_w[i] != c.drift_w.at(i) || a.x[i] != d.b.position[i] || a.x[i] != e.b.position[i] ||
+        a.v[i] != e.b.velocity[i] || a.w[i] != e.b.angular_velocity[i] ||
+        a.drift_w[i] != e.b.drifted.motion[i].angular_velocity) {
       std::fprintf(stderr, "body_layout: the layouts disagree at body %zu\n", i);
       std::exit(1);
     }

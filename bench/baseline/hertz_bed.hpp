@@ -10,6 +10,8 @@
 // Constructed with `lanes`, it evaluates the sphere-sphere contacts as pebble's vector path does
 // (vector_contacts), written out by hand on xsimd batches: the touching pairs compacted into a
 // buffer of lanes, the force law on the batch, the loads added lane by lane in candidate order.
+// Its two body passes then also run in lanes, `width` bodies at a time read as three batches of
+// their packed components.
 #include <pebble/core/vec3.hpp>
 
 #include <algorithm>
@@ -74,7 +76,9 @@ class hertz_baseline {
     const double h = dt_, half = 0.5 * dt_;
     const std::size_t n = x_.size();
     double moved = 0;
-    for (std::size_t i = 0; i < n; ++i) {
+    std::size_t i = 0;
+    if (lanes_) moved = advance_in_lanes(h, half, i);
+    for (; i < n; ++i) {
       const vec3 a = gravity_ + inv_m_[i] * f_[i];
       const vec3 v_half = v_[i] + half * a;
       x_[i] += h * v_half;
@@ -89,7 +93,9 @@ class hertz_baseline {
     }
     if (moved > 0.25 * skin_ * skin_) rebuild();
     forces(h);
-    for (std::size_t i = 0; i < n; ++i) {
+    i = 0;
+    if (lanes_) correct_in_lanes(half, i);
+    for (; i < n; ++i) {
       v_[i] += half * inv_m_[i] * (f_[i] - f_prev_[i]);
       w_[i] += half * inv_i_[i] * (t_[i] - t_prev_[i]);
     }
@@ -265,6 +271,100 @@ class hertz_baseline {
   }
   static lanes3 chosen(const xsimd::batch_bool<double>& c, const lanes3& a, const lanes3& b) {
     return {xsimd::select(c, a.x, b.x), xsimd::select(c, a.y, b.y), xsimd::select(c, a.z, b.z)};
+  }
+
+  /// Body i's component k of `width` packed vectors, and the per-body scalars spread over the
+  /// three batches (lane l of batch k belongs to body (k width + l) / 3).
+  static double* flat(std::vector<vec3>& a, std::size_t i) { return a[i].data(); }
+  template <std::size_t K>
+  struct owner {
+    static constexpr std::uint64_t get(std::size_t l, std::size_t n) { return (K * n + l) / 3; }
+  };
+  static void spread(const std::vector<double>& a, std::size_t i, batch (&out)[3]) {
+    const batch b = batch::load_unaligned(&a[i]);
+    using index = xsimd::batch<std::uint64_t>;
+    out[0] = xsimd::swizzle(b, xsimd::make_batch_constant<index, owner<0>>());
+    out[1] = xsimd::swizzle(b, xsimd::make_batch_constant<index, owner<1>>());
+    out[2] = xsimd::swizzle(b, xsimd::make_batch_constant<index, owner<2>>());
+  }
+
+  /// Component K of the `width` packed vectors in p, one vector per lane (packed place 3 l + K).
+  template <std::size_t K, std::size_t S>
+  struct taken_from {
+    static constexpr std::uint64_t get(std::size_t l, std::size_t n) {
+      return (3 * l + K) / n == S ? (3 * l + K) % n : 0;
+    }
+  };
+  template <std::size_t K, std::size_t S>
+  struct lies_in {
+    static constexpr bool get(std::size_t l, std::size_t n) { return (3 * l + K) / n == S; }
+  };
+  template <std::size_t K>
+  static batch component(const batch (&p)[3]) {
+    using index = xsimd::batch<std::uint64_t>;
+    return xsimd::select(
+        xsimd::make_batch_bool_constant<batch, lies_in<K, 0>>(),
+        xsimd::swizzle(p[0], xsimd::make_batch_constant<index, taken_from<K, 0>>()),
+        xsimd::select(xsimd::make_batch_bool_constant<batch, lies_in<K, 1>>(),
+                      xsimd::swizzle(p[1], xsimd::make_batch_constant<index, taken_from<K, 1>>()),
+                      xsimd::swizzle(p[2], xsimd::make_batch_constant<index, taken_from<K, 2>>())));
+  }
+
+  /// The first loop of step() on whole batches of bodies; returns the largest squared
+  /// displacement and leaves i at the first body left for the scalar loop.
+  double advance_in_lanes(double h, double half, std::size_t& i) {
+    alignas(64) double pattern[3 * width];
+    for (std::size_t k = 0; k < 3 * width; ++k) pattern[k] = gravity_[static_cast<int>(k % 3)];
+    batch moved(0.0);
+    for (; i + width <= x_.size(); i += width) {
+      batch m[3], inertia[3];
+      spread(inv_m_, i, m);
+      spread(inv_i_, i, inertia);
+      batch offset[3];
+      for (std::size_t k = 0; k < 3; ++k) {
+        const std::size_t o = k * width;
+        const batch f = batch::load_unaligned(flat(f_, i) + o);
+        const batch t = batch::load_unaligned(flat(t_, i) + o);
+        const batch w = batch::load_unaligned(flat(w_, i) + o);
+        const batch a = batch::load_aligned(pattern + o) + m[k] * f;
+        const batch v_half = batch::load_unaligned(flat(v_, i) + o) + half * a;
+        const batch x = batch::load_unaligned(flat(x_, i) + o) + h * v_half;
+        const batch alpha = inertia[k] * t;
+        x.store_unaligned(flat(x_, i) + o);
+        (v_half + half * a).store_unaligned(flat(v_, i) + o);
+        v_half.store_unaligned(flat(v_drift_, i) + o);
+        (w + half * alpha).store_unaligned(flat(w_drift_, i) + o);
+        (w + h * alpha).store_unaligned(flat(w_, i) + o);
+        f.store_unaligned(flat(f_prev_, i) + o);
+        t.store_unaligned(flat(t_prev_, i) + o);
+        offset[k] = x - batch::load_unaligned(flat(x_ref_, i) + o);
+      }
+      const batch dx = component<0>(offset), dy = component<1>(offset), dz = component<2>(offset);
+      moved = xsimd::max(moved, (dx * dx + dy * dy) + dz * dz);  // the order of squaredNorm()
+    }
+    alignas(64) double lanes[width];
+    moved.store_aligned(lanes);
+    return *std::max_element(lanes, lanes + width);
+  }
+
+  /// The correction loop of step() on whole batches of bodies.
+  void correct_in_lanes(double half, std::size_t& i) {
+    for (; i + width <= x_.size(); i += width) {
+      batch m[3], inertia[3];
+      spread(inv_m_, i, m);
+      spread(inv_i_, i, inertia);
+      for (std::size_t k = 0; k < 3; ++k) {
+        const std::size_t o = k * width;
+        const batch df =
+            batch::load_unaligned(flat(f_, i) + o) - batch::load_unaligned(flat(f_prev_, i) + o);
+        const batch dt =
+            batch::load_unaligned(flat(t_, i) + o) - batch::load_unaligned(flat(t_prev_, i) + o);
+        (batch::load_unaligned(flat(v_, i) + o) + half * m[k] * df)
+            .store_unaligned(flat(v_, i) + o);
+        (batch::load_unaligned(flat(w_, i) + o) + half * inertia[k] * dt)
+            .store_unaligned(flat(w_, i) + o);
+      }
+    }
   }
 
   /// The sphere-sphere loads, a batch of touching pairs at a time.

@@ -297,7 +297,7 @@ class simulation {
       evaluate_loads<true>({dt_, history_step}, spill_gathering::with_next_body_pass);
     };
     detail::system<keeps_previous_loads, bodies_type, wall_store, neighbor_tracker_type,
-                   work_split_type, ledger_type, decltype(evaluate)>
+                   work_split_type, ledger_type, decltype(evaluate), vector_contacts>
         moves{bodies_, walls_, neighbors_, work_, ledger_, gravity_, evaluate};
     integrator::step(moves, dt_);
     gather_pending_spills();

@@ -10,10 +10,11 @@
 // in the order of the candidates, each lane's history written back on the way, with each row's
 // loads on its own body summed before they are added, as the scalar walk adds them: no two lanes
 // write at once, so there are no conflicts, and each body's loads receive the same terms in the
-// same order as in the scalar path. Where the lanes compute the scalar operations exactly (no fused multiply-adds that the
-// scalar code lacks), the two paths agree to the bit.
+// same order as in the scalar path. Where the lanes compute the scalar operations exactly (no fused
+// multiply-adds that the scalar code lacks), the two paths agree to the bit.
 #include <pebble/core/contact_history.hpp>
 #include <pebble/core/index_range.hpp>
+#include <pebble/core/inline.hpp>
 #include <pebble/core/lanes.hpp>
 #include <pebble/core/pair_table.hpp>
 #include <pebble/detail/contact_kernel.hpp>
@@ -63,7 +64,10 @@ class pair_lanes {
       const std::uint32_t bi = bodies.body_of(ei);
       const vec3 xi = x[ei];
       const double ri = r[ei];
-      const pair_entry* pairs_of_i = pairs.row(bodies.material[bi]);
+      const std::uint32_t material_i = bodies.material[bi];
+      // A row of another material starts a batch of other constants at its first contact.
+      if (material_i != lanes.material_i) lanes.material_j = no_material;
+      lanes.material_i = material_i;
       for (std::uint32_t slot = begin; slot < end; ++slot) {
         const std::uint32_t ej = pair_list.neighbor(slot);
         const element_gap gap = gap_between(xi, ri, x[ej], r[ej]);
@@ -72,11 +76,12 @@ class pair_lanes {
           continue;
         }
         const std::uint32_t bj = bodies.body_of(ej);
-        const pair_entry* p = pairs_of_i + bodies.material[bj];
-        if (p != lanes.constants) [[unlikely]] {
+        const std::uint32_t material_j = bodies.material[bj];
+        if (material_j != lanes.material_j) [[unlikely]] {
           if (lanes.count > 0)
-            flush<Commit>(law, model, lanes, out, step, pair_list, overlap_limit, note);
-          lanes.constants = p;
+            flush_part<Commit>(law, model, lanes, out, step, pair_list, overlap_limit, note);
+          lanes.material_j = material_j;
+          lanes.constants = &pairs(material_i, material_j);
         }
         lanes.put(lanes.count, {ei, bi, bj, slot}, gap, ri, r[ej], pair_list.history(slot), bodies,
                   drift, shares);
@@ -86,7 +91,7 @@ class pair_lanes {
       }
     }
     if (lanes.count > 0)
-      flush<Commit>(law, model, lanes, out, step, pair_list, overlap_limit, note);
+      flush_part<Commit>(law, model, lanes, out, step, pair_list, overlap_limit, note);
     lanes.close_row(out);
     return touching;
   }
@@ -101,6 +106,8 @@ class pair_lanes {
   static_assert(!has_history || sizeof(lane_history) == width * sizeof(history_type),
                 "a history in lanes must hold, member for member, a batch where the scalar "
                 "history holds a double");
+
+  static constexpr std::uint32_t no_material = UINT32_MAX;
 
   /// Which contact a lane holds.
   struct lane_contact {
@@ -135,6 +142,7 @@ class pair_lanes {
   struct buffer {
     std::size_t count = 0;
     const pair_entry* constants = nullptr;
+    std::uint32_t material_i = no_material, material_j = no_material;  ///< of constants
     lane_contact which[width];
     lane_components offset, element_i, centre_i, centre_j, velocity_i, spin_i, velocity_j, spin_j,
         drift_velocity_i, drift_spin_i, drift_velocity_j, drift_spin_j;
@@ -245,7 +253,8 @@ class pair_lanes {
     if constexpr (Commit && has_history)
       std::memcpy(b.history, static_cast<const void*>(&history), sizeof(lane_history));
     const batch smaller = lane::min(radius_i, radius_j);
-    if (lane::any(frame.overlap > overlap_limit * smaller)) note_deep(b, frame.overlap, smaller, note);
+    if (lane::any(frame.overlap > overlap_limit * smaller))
+      note_deep(b, frame.overlap, smaller, note);
 
     auto [torque_on_i, taken_from_j] = lever.torques(loads.force_on_i);
     if constexpr (Rolling::active) taken_from_j -= loads.rolling.on_j;
@@ -269,6 +278,15 @@ class pair_lanes {
       out.subtract(c.body_j, f, torque_j.at(l));
     }
     b.count = 0;
+  }
+
+  /// flush() for a buffer that is not full (at a change of the pair constants and at the end):
+  /// kept out of line, so that the walk's registers serve the one flush of full buffers.
+  template <bool Commit, class PairList, class Note>
+  [[gnu::noinline, gnu::cold]] PEBBLE_HOT static void flush_part(
+      const Contact& law, const Rolling& model, buffer& b, const load_target& out, load_step step,
+      PairList& pair_list, double overlap_limit, Note& note) noexcept {
+    flush<Commit>(law, model, b, out, step, pair_list, overlap_limit, note);
   }
 
   /// Hands the lanes' overlaps and smaller radii to note, for the rare batch that has a contact

@@ -5,6 +5,7 @@
 // is the caller's: `evaluate(history_step)`.
 #include <pebble/core/index_range.hpp>
 #include <pebble/core/vec3.hpp>
+#include <pebble/state/sphere_lanes.hpp>
 
 #include <cstdint>
 
@@ -34,9 +35,10 @@ void for_bodies(Work& work, Bodies& bodies, F&& f) {
 }
 
 /// KeepsPreviousLoads: the integrator predicts velocities and corrects them after the next
-/// evaluation (integrate::Integrator::keeps_previous_loads).
+/// evaluation (integrate::Integrator::keeps_previous_loads). Lanes: the fused body passes run in
+/// lanes where the bodies have such passes (state/sphere_lanes.hpp).
 template <bool KeepsPreviousLoads, class Bodies, class Walls, class Tracker, class Work,
-          class Ledger, class Evaluate>
+          class Ledger, class Evaluate, bool Lanes = false>
 struct system {
   Bodies& bodies;
   Walls& walls;
@@ -75,7 +77,8 @@ struct system {
     } else {
       const auto& reference = neighbors.reference_positions();
       for_bodies(work, bodies, [&](index_range r, unsigned t) {
-        work.share(t).report = bodies.advance(before, drift_time, after, gravity, reference, r);
+        work.share(t).report =
+            state::advance_bodies<Lanes>(bodies, before, drift_time, after, gravity, reference, r);
       });
       typename Bodies::advance_report moved;
       for (const auto& share : work.shares()) moved.merge(share.report);
@@ -92,7 +95,8 @@ struct system {
   /// since the last evaluation, over which the last drift moved the positions).
   void evaluate_loads(double history_step) { evaluate(history_step); }
   void correct(double h) requires KeepsPreviousLoads {
-    for_bodies(work, bodies, [&](index_range r, unsigned) { bodies.kick_correction(h, r); });
+    for_bodies(work, bodies,
+               [&](index_range r, unsigned) { state::correct_kick<Lanes>(bodies, h, r); });
     ledger.account_kick(bodies, gravity, h);
   }
 };
