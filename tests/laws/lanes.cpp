@@ -5,9 +5,10 @@
 // the lanes meet contacts of different pair constants, run both ways. The lanes compute the scalar
 // operations, so in a build without fused multiply-adds (the portable default) the two runs must
 // agree to the bit over the whole pour. A build with them may contract the two paths'
-// expressions differently; the pour then amplifies that round-off about 300-fold per 2000 steps
-// (measured with -march=native: 1e-13 m after 6000 steps, 1e-8 m after 10000, millimetres by
-// the end), so there the first 6000 steps are compared, to 1e-10 m.
+// expressions differently (the spheres' body passes in lanes among them); the pour then
+// amplifies that round-off, the clumps' turning most (measured with -march=native, worst
+// bundle: 2e-12 m after 2000 steps, 7e-9 m after 4000, millimetres by the end), so there the
+// first 2000 steps are compared, to 1e-10 m.
 #ifdef PEBBLE_TEST_SHAPE
 #include <pebble/clumps.hpp>
 #endif
@@ -110,7 +111,7 @@ std::vector<motion> pour(std::size_t& contact_steps) {
 }
 
 #ifdef __FMA__
-constexpr std::size_t compared_states = 12;  // the first 6000 steps
+constexpr std::size_t compared_states = 4;  // the first 2000 steps
 constexpr double position_tolerance = 1e-10, velocity_tolerance = 1e-7, spin_tolerance = 1e-4;
 #else
 constexpr std::size_t compared_states = 60;  // all of them, to the bit
