@@ -13,6 +13,7 @@
 // Its two body passes then also run in lanes, `width` bodies at a time read as three batches of
 // their packed components.
 #include <pebble/core/vec3.hpp>
+#include <pebble/state/sphere_lanes.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -273,42 +274,11 @@ class hertz_baseline {
     return {xsimd::select(c, a.x, b.x), xsimd::select(c, a.y, b.y), xsimd::select(c, a.z, b.z)};
   }
 
-  /// Body i's component k of `width` packed vectors, and the per-body scalars spread over the
-  /// three batches (lane l of batch k belongs to body (k width + l) / 3).
+  /// Body i's place in `width` packed vectors. The shuffles between packed vectors and lanes
+  /// (per-body scalars spread over the three batches, one component of each vector per lane)
+  /// are pebble's (state/sphere_lanes.hpp): data movement, no physics.
   static double* flat(std::vector<vec3>& a, std::size_t i) { return a[i].data(); }
-  template <std::size_t K>
-  struct owner {
-    static constexpr std::uint64_t get(std::size_t l, std::size_t n) { return (K * n + l) / 3; }
-  };
-  static void spread(const std::vector<double>& a, std::size_t i, batch (&out)[3]) {
-    const batch b = batch::load_unaligned(&a[i]);
-    using index = xsimd::batch<std::uint64_t>;
-    out[0] = xsimd::swizzle(b, xsimd::make_batch_constant<index, owner<0>>());
-    out[1] = xsimd::swizzle(b, xsimd::make_batch_constant<index, owner<1>>());
-    out[2] = xsimd::swizzle(b, xsimd::make_batch_constant<index, owner<2>>());
-  }
-
-  /// Component K of the `width` packed vectors in p, one vector per lane (packed place 3 l + K).
-  template <std::size_t K, std::size_t S>
-  struct taken_from {
-    static constexpr std::uint64_t get(std::size_t l, std::size_t n) {
-      return (3 * l + K) / n == S ? (3 * l + K) % n : 0;
-    }
-  };
-  template <std::size_t K, std::size_t S>
-  struct lies_in {
-    static constexpr bool get(std::size_t l, std::size_t n) { return (3 * l + K) / n == S; }
-  };
-  template <std::size_t K>
-  static batch component(const batch (&p)[3]) {
-    using index = xsimd::batch<std::uint64_t>;
-    return xsimd::select(
-        xsimd::make_batch_bool_constant<batch, lies_in<K, 0>>(),
-        xsimd::swizzle(p[0], xsimd::make_batch_constant<index, taken_from<K, 0>>()),
-        xsimd::select(xsimd::make_batch_bool_constant<batch, lies_in<K, 1>>(),
-                      xsimd::swizzle(p[1], xsimd::make_batch_constant<index, taken_from<K, 1>>()),
-                      xsimd::swizzle(p[2], xsimd::make_batch_constant<index, taken_from<K, 2>>())));
-  }
+  using packed = state::sphere_lanes::packed;
 
   /// The first loop of step() on whole batches of bodies; returns the largest squared
   /// displacement and leaves i at the first body left for the scalar loop.
@@ -317,19 +287,19 @@ class hertz_baseline {
     for (std::size_t k = 0; k < 3 * width; ++k) pattern[k] = gravity_[static_cast<int>(k % 3)];
     batch moved(0.0);
     for (; i + width <= x_.size(); i += width) {
-      batch m[3], inertia[3];
-      spread(inv_m_, i, m);
-      spread(inv_i_, i, inertia);
-      batch offset[3];
+      const auto index = static_cast<std::uint32_t>(i);
+      const packed m = state::sphere_lanes::spread_scalars(inv_m_, index);
+      const packed inertia = state::sphere_lanes::spread_scalars(inv_i_, index);
+      packed offset;
       for (std::size_t k = 0; k < 3; ++k) {
         const std::size_t o = k * width;
         const batch f = batch::load_unaligned(flat(f_, i) + o);
         const batch t = batch::load_unaligned(flat(t_, i) + o);
         const batch w = batch::load_unaligned(flat(w_, i) + o);
-        const batch a = batch::load_aligned(pattern + o) + m[k] * f;
+        const batch a = batch::load_aligned(pattern + o) + m.c[k] * f;
         const batch v_half = batch::load_unaligned(flat(v_, i) + o) + half * a;
         const batch x = batch::load_unaligned(flat(x_, i) + o) + h * v_half;
-        const batch alpha = inertia[k] * t;
+        const batch alpha = inertia.c[k] * t;
         x.store_unaligned(flat(x_, i) + o);
         (v_half + half * a).store_unaligned(flat(v_, i) + o);
         v_half.store_unaligned(flat(v_drift_, i) + o);
@@ -337,8 +307,9 @@ class hertz_baseline {
         (w + h * alpha).store_unaligned(flat(w_, i) + o);
         f.store_unaligned(flat(f_prev_, i) + o);
         t.store_unaligned(flat(t_prev_, i) + o);
-        offset[k] = x - batch::load_unaligned(flat(x_ref_, i) + o);
+        offset.c[k] = x - batch::load_unaligned(flat(x_ref_, i) + o);
       }
+      using state::sphere_lanes::component;
       const batch dx = component<0>(offset), dy = component<1>(offset), dz = component<2>(offset);
       moved = xsimd::max(moved, (dx * dx + dy * dy) + dz * dz);  // the order of squaredNorm()
     }
@@ -350,18 +321,18 @@ class hertz_baseline {
   /// The correction loop of step() on whole batches of bodies.
   void correct_in_lanes(double half, std::size_t& i) {
     for (; i + width <= x_.size(); i += width) {
-      batch m[3], inertia[3];
-      spread(inv_m_, i, m);
-      spread(inv_i_, i, inertia);
+      const auto index = static_cast<std::uint32_t>(i);
+      const packed m = state::sphere_lanes::spread_scalars(inv_m_, index);
+      const packed inertia = state::sphere_lanes::spread_scalars(inv_i_, index);
       for (std::size_t k = 0; k < 3; ++k) {
         const std::size_t o = k * width;
         const batch df =
             batch::load_unaligned(flat(f_, i) + o) - batch::load_unaligned(flat(f_prev_, i) + o);
         const batch dt =
             batch::load_unaligned(flat(t_, i) + o) - batch::load_unaligned(flat(t_prev_, i) + o);
-        (batch::load_unaligned(flat(v_, i) + o) + half * m[k] * df)
+        (batch::load_unaligned(flat(v_, i) + o) + half * m.c[k] * df)
             .store_unaligned(flat(v_, i) + o);
-        (batch::load_unaligned(flat(w_, i) + o) + half * inertia[k] * dt)
+        (batch::load_unaligned(flat(w_, i) + o) + half * inertia.c[k] * dt)
             .store_unaligned(flat(w_, i) + o);
       }
     }
