@@ -49,4 +49,17 @@ struct element_levers {
   std::pair<T, T> arm_lengths() const noexcept { return {from_i.norm(), from_j.norm()}; }
 };
 
+/// Lever arm from a body centre to the contact point x_c = x_e + (r_e - delta/2) n of its
+/// element e. A sphere's element centre is its body centre, so its arm is (r - delta/2) n
+/// exactly; written generally, x_e - X would cost a subtraction that floating point cannot
+/// fold away.
+template <bool SingleElement>
+inline vec3 element_arm([[maybe_unused]] const vec3& element, [[maybe_unused]] const vec3& centre,
+                        double radius, double overlap, const vec3& n) noexcept {
+  if constexpr (SingleElement)
+    return (radius - 0.5 * overlap) * n;
+  else
+    return (element - centre) + (radius - 0.5 * overlap) * n;
+}
+
 }  // namespace pebble::detail

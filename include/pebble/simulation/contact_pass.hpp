@@ -1,8 +1,8 @@
 #pragma once
 // The contact pass of a load evaluation: every element-element and element-wall contact of a
 // thread's share, through the contact law and rolling model it holds, and the visitor of the
-// touching contacts that observers use. Both walk the contacts with the same two functions
-// (walk_pairs, walk_wall), the places the scalar contact frames are built; with VectorContacts
+// touching contacts that observers use. Both walk the contacts the same two ways (walk_pairs
+// here, and wall_walk.hpp), the places the scalar contact frames are built; with VectorContacts
 // the pair contacts of a step go to the lane kernel (pair_lanes.hpp), whose frames follow the
 // same operations (pair_frame.hpp; the tests hold the two to the bit). The bodies, lists,
 // walls, pair constants, rolling shares, ledger and the share's load target are given to it.
@@ -17,12 +17,9 @@
 #include <pebble/simulation/pair_frame.hpp>
 #include <pebble/simulation/pair_lanes.hpp>
 #include <pebble/simulation/rolling_shares.hpp>
+#include <pebble/simulation/wall_walk.hpp>
 #include <pebble/simulation/work_split.hpp>
 #include <pebble/state/sphere_bodies.hpp>
-#include <pebble/wall/mesh.hpp>
-#include <pebble/wall/mesh_contact_rule.hpp>
-#include <pebble/wall/motion.hpp>
-#include <pebble/wall/surface_point.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -102,7 +99,7 @@ class contact_pass {
         [](std::uint32_t, const vec3&, const vec3&) {});
     walls.for_each_set([&](const auto& set) {
       for (std::size_t w = 0; w < set.walls.size(); ++w) {
-        walk_wall<false>(
+        walls_walk().template walk<false>(
             bodies, shares, set, w, {0, static_cast<std::uint32_t>(set.candidates[w].size())},
             nullptr, [](const history_type&) {},
             [&](const history_type& history, const contact_frame& frame, const wall_point& where,
@@ -123,24 +120,9 @@ class contact_pass {
 
  private:
   using levers_type = pair_levers<double, SingleElement>;
+  using wall_walk_type = wall_walk<Rolling, SingleElement, SeparateDrift, history_type>;
 
-  /// Where a wall contact acts: the arm from the body's centre to the contact point, the point,
-  /// and the wall's velocity there.
-  struct wall_point {
-    vec3 arm, point, wall_velocity;
-  };
-
-  /// Lever arm from a body centre to the contact point x_c = x_e + (r_e - delta/2) n of its
-  /// element e. A sphere's element centre is its body centre, so its arm is (r - delta/2) n
-  /// exactly; written generally, x_e - X would cost a subtraction that floating point cannot
-  /// fold away.
-  static vec3 element_arm([[maybe_unused]] const vec3& element, [[maybe_unused]] const vec3& centre,
-                          double radius, double overlap, const vec3& n) noexcept {
-    if constexpr (SingleElement)
-      return (radius - 0.5 * overlap) * n;
-    else
-      return (element - centre) + (radius - 0.5 * overlap) * n;
-  }
+  wall_walk_type walls_walk() const noexcept { return wall_walk_type{overlap_limit_}; }
 
   /// The one builder of pair contact frames. For the candidate pairs of the rows `rows`:
   /// apart(slot) when the two elements do not touch; else touching(slot, frame, levers,
@@ -191,7 +173,7 @@ class contact_pass {
           if constexpr (SingleElement) {
             return {n, ri - 0.5 * overlap, rj - 0.5 * overlap};
           } else {
-            const vec3 arm_i = element_arm(xi, centre_i, ri, overlap, n);
+            const vec3 arm_i = element_arm<SingleElement>(xi, centre_i, ri, overlap, n);
             return {arm_i, (centre_i + arm_i) - bodies.position[bj]};
           }
         }();
@@ -226,150 +208,6 @@ class contact_pass {
     }
   }
 
-  /// The walker of wall contacts: for the candidates [own.first, own.last) of wall w of `set`,
-  /// apart(history) for a contact that does not touch, else touching(history, frame, where,
-  /// body), which may return the contact's force on the element. A mesh's candidates may have
-  /// several contacts each (walk_mesh); with Record a mesh keeps which contact is which.
-  template <bool Record, class Bodies, class Set, class Apart, class Touching>
-  void walk_wall(const Bodies& bodies, const rolling_shares& shares, Set& set, std::size_t w,
-                 index_range own, overlap_violation* violation, Apart&& apart,
-                 Touching&& touching) const noexcept {
-    using kind = typename std::remove_const_t<Set>::kind;
-    if constexpr (std::is_same_v<kind, wall::mesh>) {
-      walk_mesh<Record>(bodies, shares, set, w, own, violation, apart, touching);
-    } else {
-      const auto& x = bodies.element_positions();
-      const auto& r = bodies.element_radii();
-      auto& candidates = set.candidates[w];
-      const auto surface = surface_of(set, w);
-      for (std::uint32_t k = own.first; k < own.last; ++k) {
-        const std::uint32_t e = candidates.element(k);
-        // One nearest-point query gives the distance and the normal (finite walls find both
-        // together; asking for each would find the nearest point twice per contact).
-        const wall::surface_point nearest = wall::surface_at(set.walls[w], x[e]);
-        const double overlap = r[e] - nearest.distance;
-        if (overlap <= 0) {
-          apart(candidates.history(k));
-          continue;
-        }
-        touch_wall(bodies, shares, surface, e, -nearest.normal, overlap, violation,
-                   candidates.history(k), touching);
-      }
-    }
-  }
-
-  /// How a wall's surface moves, for all its contacts: the kind's own surface velocity, the
-  /// whole-wall motion (none, and no term added, when the wall stands still) and the angular
-  /// velocity of both.
-  template <class Wall>
-  struct surface_motion {
-    const Wall& wall;
-    const wall::rigid_velocity* carried;
-    vec3 spin;
-
-    vec3 velocity_at(const vec3& x) const noexcept {
-      return carried ? vec3(wall.velocity_at(x) + carried->at(x)) : wall.velocity_at(x);
-    }
-  };
-  template <class Set>
-  static auto surface_of(const Set& set, std::size_t w) noexcept {
-    const auto& drive = set.drive[w];
-    return surface_motion<typename Set::kind>{
-        set.walls[w], drive.moving() ? &drive.velocity() : nullptr, set.angular_velocity(w)};
-  }
-
-  /// The one builder of wall contact frames: element e touching the wall whose surface moves as
-  /// `surface` with overlap `overlap`, n the unit normal from the element into the wall. Returns
-  /// what touching does.
-  template <class Bodies, class Wall, class History, class Touching>
-  decltype(auto) touch_wall(const Bodies& bodies, const rolling_shares& shares,
-                            const surface_motion<Wall>& surface, std::uint32_t e, const vec3& n,
-                            double overlap, overlap_violation* violation, History& history,
-                            Touching&& touching) const noexcept {
-    const auto& x = bodies.element_positions();
-    const auto& r = bodies.element_radii();
-    const std::uint32_t b = bodies.body_of(e);
-    if (violation) note_overlap(*violation, b, contact_record::wall, overlap, r[e]);
-    const vec3 arm = element_arm(x[e], bodies.position[b], r[e], overlap, n);
-    const vec3 point = bodies.position[b] + arm;
-    const vec3 wall_velocity = surface.velocity_at(point);
-    const vec3& wall_spin = surface.spin;
-    const vec3& wb = bodies.angular_velocity[b];
-    contact_frame frame{.normal = n,
-                        .overlap = overlap,
-                        .relative_velocity = bodies.velocity[b] + wb.cross(arm) - wall_velocity,
-                        .drift_velocity = vec3{},
-                        .effective_radius = r[e],
-                        .effective_mass = bodies.mass(b),
-                        .angular_velocity_i = wb,
-                        .angular_velocity_j = wall_spin,
-                        .drift_angular_velocity_i = vec3{},
-                        .drift_angular_velocity_j = wall_spin,
-                        .shared_inverse_inertia = 0.0,
-                        .arm_length_i = 0.0,
-                        .arm_length_j = 0.0};
-    if constexpr (rolling::uses_contact_counts<Rolling>) frame.shared_inverse_inertia = shares[b];
-    if constexpr (rolling::uses_arm_lengths<Rolling>) frame.arm_length_i = arm.norm();
-    if constexpr (SeparateDrift) {
-      const state::drift_motion* drift = drift_of<SeparateDrift>(bodies);
-      frame.drift_velocity =
-          drift[b].velocity + drift[b].angular_velocity.cross(arm) - wall_velocity;
-      frame.drift_angular_velocity_i = drift[b].angular_velocity;
-    }
-    return touching(history, frame, wall_point{arm, point, wall_velocity}, b);
-  }
-
-  /// The contacts of a mesh's candidates (wall/mesh_contact_rule.hpp), matched to the
-  /// candidate's slots by their normals (neighbor/mesh_list.hpp) so that a contact that slides
-  /// onto the next triangle keeps its history; with Record the slots learn this evaluation's
-  /// contacts and their forces on the wall.
-  template <bool Record, class Bodies, class Set, class Apart, class Touching>
-  void walk_mesh(const Bodies& bodies, const rolling_shares& shares, Set& set, std::size_t w,
-                 index_range own, overlap_violation* violation, Apart&& apart,
-                 Touching&& touching) const noexcept {
-    using list_type = std::remove_cvref_t<decltype(set.candidates[w])>;
-    constexpr std::size_t slots = list_type::slot_count, examined = 16;
-    const auto& x = bodies.element_positions();
-    const auto& r = bodies.element_radii();
-    const wall::mesh& mesh = set.walls[w];
-    auto& list = set.candidates[w];
-    const auto surface = surface_of(set, w);
-    for (std::uint32_t k = own.first; k < own.last; ++k) {
-      const std::uint32_t e = list.element(k);
-      const vec3 local = mesh.to_mesh(x[e]);
-      std::array<wall::mesh_touch, slots> touch;
-      const std::size_t count = wall::mesh_contacts<examined>(
-          *mesh.geometry, local, r[e], list.triangles(k),
-          [&](std::uint32_t s) { return list.triangle(s); }, touch);
-      std::array<vec3, slots> normal;  // from the wall to the element, world frame
-      for (std::size_t i = 0; i < count; ++i) normal[i] = mesh.normal_of(touch[i], local);
-      auto& slot = list.slots(k);
-      std::array<typename list_type::slot_choice, slots> choice;
-      list.match(k, normal, count, choice, [&](std::size_t q) {
-        apart(slot[q].history);
-        if constexpr (Record) slot[q].active = false;
-      });
-      for (std::size_t i = 0; i < count; ++i) {
-        const double overlap = r[e] - std::sqrt(touch[i].distance2);
-        auto& s = slot[choice[i].slot];
-        if constexpr (Record) {
-          if (choice[i].fresh) apart(s.history);  // a new contact starts from no history
-          s.force = -touch_wall(bodies, shares, surface, e, -normal[i], overlap, violation,
-                                s.history, touching);
-          s.normal = normal[i];
-          s.triangle = touch[i].triangle;
-          s.active = true;
-        } else if (!choice[i].fresh) {
-          touch_wall(bodies, shares, surface, e, -normal[i], overlap, violation, s.history,
-                     touching);
-        } else {
-          history_type fresh{};
-          touch_wall(bodies, shares, surface, e, -normal[i], overlap, violation, fresh, touching);
-        }
-      }
-    }
-  }
-
   /// Body b's rolling share, read only for rolling models that use it.
   static double rolling_share(const rolling_shares& shares, std::uint32_t b) noexcept {
     if constexpr (rolling::uses_contact_counts<Rolling>)
@@ -380,8 +218,7 @@ class contact_pass {
 
   void note_overlap(overlap_violation& v, std::uint32_t i, std::uint32_t j, double overlap,
                     double smaller_radius) const noexcept {
-    if (v.found || overlap <= overlap_limit_ * smaller_radius) return;
-    v = {true, i, j, overlap, overlap_limit_ * smaller_radius};
+    v.note(i, j, overlap, overlap_limit_ * smaller_radius);
   }
 
   template <bool Commit, class Bodies, class PairList, class Ledger>
@@ -443,7 +280,7 @@ class contact_pass {
       wall_load on_wall;
       const index_range within = set.candidates[w].within(elements);
       candidates += within.last - within.first;
-      walk_wall<Commit>(
+      walls_walk().template walk<Commit>(
           bodies, shares, set, w, within, &violation,
           [&](history_type& history) {
             if constexpr (Commit) history = history_type{};

@@ -26,6 +26,12 @@ struct overlap_violation {
   bool found = false;
   std::uint32_t i = 0, j = 0;
   double overlap = 0, limit = 0;
+
+  /// Keeps the first contact of i and j whose overlap exceeds limit.
+  void note(std::uint32_t body_i, std::uint32_t body_j, double depth, double most) noexcept {
+    if (found || depth <= most) return;
+    *this = {true, body_i, body_j, depth, most};
+  }
 };
 
 /// A load on a body of a later thread, added to it after the contact pass.
