@@ -8,10 +8,10 @@
 // the three batches by a fixed permutation, and gravity's components lie in a fixed pattern.
 // Each component receives the scalar pass's operations in the scalar pass's order, so the two
 // agree to the bit where the lanes compute as the scalar code does (no fused multiply-adds that
-// one has and the other lacks). The displacement from the reference positions is measured per
-// body with the scalar pass's own squared norm; the finiteness checksum is summed lane-wise (its
-// value is not used, only whether it is finite). A range's last bodies that fill no batch take
-// the scalar pass.
+// one has and the other lacks). The squared displacement from the reference positions is
+// formed per body, one body per lane after a fixed de-interleave, in the order of the scalar
+// pass's squared norm; the finiteness checksum is summed lane-wise (its value is not used, only
+// whether it is finite). A range's last bodies that fill no batch take the scalar pass.
 #include <pebble/core/index_range.hpp>
 #include <pebble/core/lanes.hpp>
 #include <pebble/core/vec3.hpp>
@@ -21,7 +21,6 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
-#include <cstring>
 #include <vector>
 
 namespace pebble::state {
