@@ -12,6 +12,9 @@
 // buffer of lanes, the force law on the batch, the loads added lane by lane in candidate order.
 // Its two body passes then also run in lanes, `width` bodies at a time read as three batches of
 // their packed components.
+//
+// Its vector locals that GCC 12 would keep on the stack when const are not const, as in pebble's
+// kernels (core/lanes.hpp, "Locals that are not const"), so that neither side pays for it.
 #include <pebble/core/vec3.hpp>
 #include <pebble/state/sphere_lanes.hpp>
 
@@ -81,10 +84,10 @@ class hertz_baseline {
     if (lanes_) moved = advance_in_lanes(h, half, i);
     for (; i < n; ++i) {
       const vec3 a = gravity_ + inv_m_[i] * f_[i];
-      const vec3 v_half = v_[i] + half * a;
+      vec3 v_half = v_[i] + half * a;
       x_[i] += h * v_half;
       v_[i] = v_half + half * a;  // predicted v_{n+1}, corrected below
-      const vec3 alpha = inv_i_[i] * t_[i];
+      vec3 alpha = inv_i_[i] * t_[i];
       v_drift_[i] = v_half;
       w_drift_[i] = w_[i] + half * alpha;
       w_[i] += h * alpha;
@@ -130,7 +133,7 @@ class hertz_baseline {
                      double h, double radius, double mass, const pair_constants& c,
                      vec3& spring) const {
     const double vn = v_rel.dot(n);
-    const vec3 vt = v_rel - vn * n;
+    vec3 vt = v_rel - vn * n;
     const double a = std::sqrt(radius * overlap);
     const double sn = 2 * c.effective_young * a, st = 8 * c.effective_shear * a;
     const double root = std::sqrt(sn * mass);
@@ -198,7 +201,7 @@ class hertz_baseline {
   void pair_forces(double h) {
     const std::size_t n = x_.size();
     for (std::uint32_t i = 0; i < n; ++i) {
-      const vec3 xi = x_[i], vi = v_[i], wi = w_[i], vdi = v_drift_[i], wdi = w_drift_[i];
+      vec3 xi = x_[i], vi = v_[i], wi = w_[i], vdi = v_drift_[i], wdi = w_drift_[i];
       const double ri = r_[i];
       vec3 fi = vec3::Zero(), ti = vec3::Zero();
       for (std::uint32_t s = row_[i]; s < row_[i + 1]; ++s) {
@@ -222,7 +225,7 @@ class hertz_baseline {
             hertz_mindlin(nrm, overlap, v_rel, v_drift, h, ri * r_[j] * dist * mass_sum * q,
                           dist * reach * q, pp_, spring_[s]);
         fi += force;
-        const vec3 turn = nrm.cross(force);
+        vec3 turn = nrm.cross(force);
         ti += li * turn;
         f_[j] -= force;
         t_[j] -= -lj * turn;
@@ -343,7 +346,7 @@ class hertz_baseline {
     const std::uint32_t n = static_cast<std::uint32_t>(x_.size());
     lane_buffer b;
     for (std::uint32_t i = 0; i < n; ++i) {
-      const vec3 xi = x_[i];
+      vec3 xi = x_[i];
       const double ri = r_[i];
       for (std::uint32_t s = row_[i]; s < row_[i + 1]; ++s) {
         const std::uint32_t j = nbr_[s];
@@ -451,7 +454,7 @@ class hertz_baseline {
         b.fi.setZero();
         b.ti.setZero();
       }
-      const vec3 fl(f[0][l], f[1][l], f[2][l]);
+      vec3 fl(f[0][l], f[1][l], f[2][l]);
       b.fi += fl;
       b.ti += vec3(ti[0][l], ti[1][l], ti[2][l]);
       f_[b.j[l]] -= fl;

@@ -68,16 +68,16 @@ struct hertz_mindlin {
     const T contact_radius = lane::sqrt(g.effective_radius * g.overlap);  // a = sqrt(R* delta)
     const T normal_stiffness = 2 * c.effective_young * contact_radius;
     const T tangential_stiffness = 8 * c.effective_shear * contact_radius;
-    const T elastic = 2.0 / 3.0 * normal_stiffness * g.overlap;
+    T elastic = 2.0 / 3.0 * normal_stiffness * g.overlap;  // not const: core/lanes.hpp
     const T normal_root = lane::sqrt(normal_stiffness * g.effective_mass);
     const T normal_dashpot =
         c.plastic ? T(g.effective_mass * (0.5 / dt)) : T(c.normal_damping * normal_root);
-    const T normal = lane::max(T(0.0), elastic + normal_dashpot * g.normal_speed);
+    T normal = lane::max(T(0.0), elastic + normal_dashpot * g.normal_speed);
     // sqrt(S_t m*) = sqrt(S_n m*) sqrt(4 G*/E*): one square root fewer per contact.
-    const vec3_of<T> tangential_viscous =
+    vec3_of<T> tangential_viscous =
         -c.tangential_damping * (2 * c.shear_young_root * normal_root) * g.tangential_velocity;
-    const vec3_of<T> tangential = detail::spring_force<T>(
-        spring, g, tangential_stiffness, tangential_viscous, T(c.friction * normal));
+    vec3_of<T> tangential = detail::spring_force<T>(spring, g, tangential_stiffness,
+                                                    tangential_viscous, T(c.friction * normal));
     return {normal, elastic, tangential};
   }
 

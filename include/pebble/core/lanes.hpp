@@ -8,6 +8,16 @@
 // The vector path is built on xsimd (Debian's libxsimd-dev, header-only): batches of the widest
 // double registers the compiler targets (2 lanes for the portable x86-64 build, 4 with AVX2, 8
 // with AVX-512; docs/benchmarks.md says why xsimd). Without xsimd only the scalar path exists.
+//
+// Locals that are not const. In the contact kernels, vectors, batches and the structs built from
+// them (frames, geometries, loads) are declared without const even where they are never changed.
+// GCC 12's scalar replacement of aggregates gives up on a const local of aggregate type whose
+// value is stored into it after inlining ("a store to a read-only decl" in its
+// -fdump-tree-sra-details), and such a local then lives on the stack: a store where it is made
+// and a load at every use. Dropping const from those locals cut the lane kernel of the settled
+// bed from 5 062 691 to 4 749 828 instructions per step, and the scalar walk from 5 098 579 to
+// 4 786 291 (callgrind, portable build; docs/benchmarks.md). A policy author need not follow
+// the rule: in pebble's own laws it saved under 0.2 %.
 #include <pebble/core/vec3.hpp>
 
 #include <algorithm>

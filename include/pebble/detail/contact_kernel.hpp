@@ -55,8 +55,9 @@ using contact_loads = basic_contact_loads<double>;
 template <bool SeparateDrift, class T>
 contact::basic_geometry<T> geometry_of(const basic_contact_frame<T>& f,
                                        double history_step) noexcept {
-  const T normal_speed = f.relative_velocity.dot(f.normal);
-  const vec3_of<T> tangential_velocity = f.relative_velocity - normal_speed * f.normal;
+  // Aggregate locals not const: core/lanes.hpp, "Locals that are not const".
+  T normal_speed = f.relative_velocity.dot(f.normal);
+  vec3_of<T> tangential_velocity = f.relative_velocity - normal_speed * f.normal;
   vec3_of<T> sliding;
   if constexpr (SeparateDrift)
     sliding = history_step * tangential_part(f.drift_velocity, f.normal);
@@ -72,7 +73,7 @@ inline basic_contact_loads<T> resolve_contact(const Contact& law, const Rolling&
                                               const basic_contact_frame<T>& f,
                                               const pair_constants<Contact, Rolling>& p,
                                               History& history, load_step step) noexcept {
-  const contact::basic_geometry<T> g = geometry_of<SeparateDrift>(f, step.history_step);
+  contact::basic_geometry<T> g = geometry_of<SeparateDrift>(f, step.history_step);
   basic_contact_loads<T> loads;
   loads.law = law.evaluate(g, p.contact, history.contact, step.time_step);
   loads.force_on_i = loads.law.tangential - loads.law.normal * f.normal;

@@ -67,21 +67,19 @@ class cell_grid {
       sorted_[fill_[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
   }
 
-  /// Calls f(index) for every point in the cell of p and its 26 neighbours. p must lie in the
-  /// box of the last build (in practice: one of the points it binned).
+  /// Calls f(first, last) for the ranges [first, last) of cell_order() that together hold the
+  /// points of the cell of p and of its 26 neighbours: one range per row of three cells along
+  /// the fastest axis, whose points are contiguous. p must lie in the box of the last build (in
+  /// practice: one of the points it binned).
   template <class F>
-  void for_each_near(const vec3& p, F&& f) const {
+  void for_each_range_near(const vec3& p, F&& f) const {
     const std::array<int, 3> c = coordinates(p);  // by rank: c[0] on the fastest axis
     const int s0 = std::max(c[2] - 1, 0), s1 = std::min(c[2] + 1, dims_[2] - 1);
     const int m0 = std::max(c[1] - 1, 0), m1 = std::min(c[1] + 1, dims_[1] - 1);
     const int f0 = std::max(c[0] - 1, 0), f1 = std::min(c[0] + 1, dims_[0] - 1);
     for (int s = s0; s <= s1; ++s)
-      for (int m = m0; m <= m1; ++m) {
-        // Cells f0..f1 of one row along the fastest axis are contiguous: one range of points.
-        const std::uint32_t first = cell_begin_[linear({f0, m, s})];
-        const std::uint32_t last = cell_begin_[linear({f1, m, s}) + 1];
-        for (std::uint32_t k = first; k < last; ++k) f(sorted_[k]);
-      }
+      for (int m = m0; m <= m1; ++m)
+        f(cell_begin_[linear({f0, m, s})], cell_begin_[linear({f1, m, s}) + 1]);
   }
 
   /// The point indices in cell order (within a cell, ascending).

@@ -47,19 +47,32 @@ class verlet_list {
     auto find = [&](unsigned part) {
       const index_range rows = share_of(n, parts, part);
       std::vector<std::uint32_t>& found = found_[part];
-      found.clear();
+      const std::uint32_t* order = grid_.cell_order().data();
+      std::size_t used = 0;
       for (std::uint32_t i = rows.first; i < rows.last; ++i) {
-        const std::size_t row_start = found.size();
-        const vec3& xi = positions[i];
+        const std::size_t row_start = used;
+        const vec3 xi = positions[i];
         const double ri = radii[i];
-        grid_.for_each_near(xi, [&](std::uint32_t j) {
-          if (j <= i || !separate(i, j)) return;
-          const double reach = ri + radii[j] + skin;
-          if ((positions[j] - xi).squaredNorm() < reach * reach) found.push_back(j);
+        grid_.for_each_range_near(xi, [&](std::uint32_t first, std::uint32_t last) {
+          if (found.size() < used + (last - first))
+            found.resize(std::max(2 * found.size(), used + (last - first)));
+          // Every candidate is written and kept by advancing `used` or not: about half of
+          // them fail j > i and most of the rest the distance, in no pattern a branch
+          // predictor learns.
+          std::uint32_t* out = found.data();
+          for (std::uint32_t k = first; k < last; ++k) {
+            const std::uint32_t j = order[k];
+            const double reach = ri + radii[j] + skin;
+            out[used] = j;
+            used += static_cast<std::size_t>(
+                (j > i) & ((positions[j] - xi).squaredNorm() < reach * reach) & separate(i, j));
+          }
         });
-        std::sort(found.begin() + static_cast<std::ptrdiff_t>(row_start), found.end());
-        row_begin_[i + 1] = static_cast<std::uint32_t>(found.size() - row_start);
+        std::sort(found.begin() + static_cast<std::ptrdiff_t>(row_start),
+                  found.begin() + static_cast<std::ptrdiff_t>(used));
+        row_begin_[i + 1] = static_cast<std::uint32_t>(used - row_start);
       }
+      found.resize(used);
     };
     run(find);
     for (std::uint32_t i = 0; i < n; ++i) row_begin_[i + 1] += row_begin_[i];

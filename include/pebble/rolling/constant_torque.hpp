@@ -35,13 +35,13 @@ struct constant_torque {
   template <class T>
   basic_torque<T> evaluate(const basic_geometry<T>& g, const coefficients& c,
                            history_type&) const noexcept {
-    const vec3_of<T> w_rt = relative_rolling_velocity(g);
+    vec3_of<T> w_rt = relative_rolling_velocity(g);  // not const: core/lanes.hpp
     const T speed = w_rt.norm();
     const auto still = speed == 0.0;
     if (lane::all(still)) return {};
     const T per_speed = opposing_torque_per_speed(T(c.lever(g.effective_radius) * g.normal_force),
                                                   speed, g, bounded);
-    const vec3_of<T> on_i = lane::choose(still, vec3_of<T>::Zero(), vec3_of<T>(-per_speed * w_rt));
+    vec3_of<T> on_i = lane::choose(still, vec3_of<T>::Zero(), vec3_of<T>(-per_speed * w_rt));
     return {on_i, -on_i};
   }
 };

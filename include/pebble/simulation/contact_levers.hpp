@@ -25,7 +25,7 @@ struct sphere_levers {
   }
   /// The torque of force f on i about i's centre, and the torque that -f on j takes from j.
   std::pair<vector, vector> torques(const vector& f) const noexcept {
-    const vector turn = normal.cross(f);
+    vector turn = normal.cross(f);
     return {length_i * turn, -length_j * turn};
   }
   vector arm_i() const noexcept { return length_i * normal; }

@@ -141,8 +141,9 @@ class contact_pass {
       const std::uint32_t begin = pair_list.row_begin(ei), end = pair_list.row_end(ei);
       if (begin == end) continue;
       const std::uint32_t bi = bodies.body_of(ei);
-      const vec3 xi = x[ei], centre_i = bodies.position[bi];
-      const vec3 vi = bodies.velocity[bi], wi = bodies.angular_velocity[bi];
+      // Aggregate locals not const: core/lanes.hpp, "Locals that are not const".
+      vec3 xi = x[ei], centre_i = bodies.position[bi];
+      vec3 vi = bodies.velocity[bi], wi = bodies.angular_velocity[bi];
       [[maybe_unused]] vec3 drift_vi, drift_wi;
       if constexpr (SeparateDrift) {
         drift_vi = drift[bi].velocity;
@@ -168,12 +169,12 @@ class contact_pass {
         // 1/distance, R* = r_i r_j / reach and m* = 1 / (1/m_i + 1/m_j) from one division.
         const double mass_sum = inv_mi + bodies.inverse_mass[bj];
         const double reciprocal = 1 / (distance * reach * mass_sum);
-        const vec3 n = gap.offset * (reach * mass_sum * reciprocal);
-        const levers_type levers = [&]() -> levers_type {
+        vec3 n = gap.offset * (reach * mass_sum * reciprocal);
+        levers_type levers = [&]() -> levers_type {
           if constexpr (SingleElement) {
             return {n, ri - 0.5 * overlap, rj - 0.5 * overlap};
           } else {
-            const vec3 arm_i = element_arm<SingleElement>(xi, centre_i, ri, overlap, n);
+            vec3 arm_i = element_arm<SingleElement>(xi, centre_i, ri, overlap, n);
             return {arm_i, (centre_i + arm_i) - bodies.position[bj]};
           }
         }();
@@ -245,7 +246,7 @@ class contact_pass {
         [&](std::uint32_t slot, const contact_frame& frame, const levers_type& levers,
             const pair_entry& p, std::uint32_t bi, std::uint32_t bj, vec3& force_i,
             vec3& torque_i) {
-          const contact_loads loads = resolve<Commit>(frame, p, pair_list.history(slot), step);
+          contact_loads loads = resolve<Commit>(frame, p, pair_list.history(slot), step);
           ++touching;
           force_i += loads.force_on_i;
           auto [torque_on_i, taken_from_j] = levers.torques(loads.force_on_i);  // j loses it
@@ -288,7 +289,7 @@ class contact_pass {
           [&](history_type& history, const contact_frame& frame, const wall_point& where,
               std::uint32_t b) {
             const pair_entry& p = pairs(bodies.material[b], set.material[w]);
-            const contact_loads loads = resolve<Commit>(frame, p, history, step);
+            contact_loads loads = resolve<Commit>(frame, p, history, step);
             ++touching;
             out.force[b] += loads.force_on_i;
             out.torque[b] += where.arm.cross(loads.force_on_i);

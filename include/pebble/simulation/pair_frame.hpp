@@ -34,7 +34,8 @@ struct element_gap {
   bool touching;
 };
 inline element_gap gap_between(const vec3& xi, double ri, const vec3& xj, double rj) noexcept {
-  const vec3 d = xj - xi;
+  // Aggregate locals not const: core/lanes.hpp, "Locals that are not const".
+  vec3 d = xj - xi;
   const double reach = ri + rj, distance2 = d.squaredNorm();
   return {d, distance2, distance2 < reach * reach};
 }

@@ -3,10 +3,11 @@
 // on a batch of contacts at once, one per lane (core/lanes.hpp).
 //
 // The candidates of the rows are tested one by one (a distance and a comparison); the touching
-// ones are compacted into a buffer of lanes, stored component by component, together with what
-// their frames are built from and their histories. A full buffer, or one whose next contact has
-// other pair constants, is evaluated as a batch: its frames (pair_frame.hpp: the scalar walk's
-// operations), then the laws on the buffered histories. The loads are then added lane by lane
+// ones are compacted into a buffer of lanes, stored component by component: which contact, its
+// centre offset and radii. A full buffer, or one whose next contact has other pair constants, is
+// evaluated as a batch: the bodies' motion and the histories of its contacts are gathered into
+// lanes, then its frames are built (pair_frame.hpp: the scalar walk's operations) and the laws
+// run on the gathered histories. The loads are then added lane by lane
 // in the order of the candidates, each lane's history written back on the way, with each row's
 // loads on its own body summed before they are added, as the scalar walk adds them: no two lanes
 // write at once, so there are no conflicts, and each body's loads receive the same terms in the
@@ -53,7 +54,8 @@ class pair_lanes {
                                 Note&& note) noexcept {
     const auto& x = bodies.element_positions();
     const auto& r = bodies.element_radii();
-    [[maybe_unused]] const state::drift_motion* drift = drift_of<SeparateDrift>(bodies);
+    const sources<Bodies, PairList> from{bodies, drift_of<SeparateDrift>(bodies), shares,
+                                         pair_list};
     buffer lanes{};
     lanes.row_force = vec3::Zero();
     lanes.row_torque = vec3::Zero();
@@ -62,7 +64,8 @@ class pair_lanes {
       const std::uint32_t begin = pair_list.row_begin(ei), end = pair_list.row_end(ei);
       if (begin == end) continue;
       const std::uint32_t bi = bodies.body_of(ei);
-      const vec3 xi = x[ei];
+      // Aggregate locals not const: core/lanes.hpp, "Locals that are not const".
+      vec3 xi = x[ei];
       const double ri = r[ei];
       const std::uint32_t material_i = bodies.material[bi];
       // A row of another material starts a batch of other constants at its first contact.
@@ -70,7 +73,7 @@ class pair_lanes {
       lanes.material_i = material_i;
       for (std::uint32_t slot = begin; slot < end; ++slot) {
         const std::uint32_t ej = pair_list.neighbor(slot);
-        const element_gap gap = gap_between(xi, ri, x[ej], r[ej]);
+        element_gap gap = gap_between(xi, ri, x[ej], r[ej]);
         if (!gap.touching) {
           if constexpr (Commit) pair_list.history(slot) = history_type{};
           continue;
@@ -79,19 +82,18 @@ class pair_lanes {
         const std::uint32_t material_j = bodies.material[bj];
         if (material_j != lanes.material_j) [[unlikely]] {
           if (lanes.count > 0)
-            flush_part<Commit>(law, model, lanes, out, step, pair_list, overlap_limit, note);
+            flush_part<Commit>(law, model, lanes, from, out, step, overlap_limit, note);
           lanes.material_j = material_j;
           lanes.constants = &pairs(material_i, material_j);
         }
-        lanes.put(lanes.count, {ei, bi, bj, slot}, gap, ri, r[ej], pair_list.history(slot), bodies,
-                  drift, shares);
+        lanes.put(lanes.count, {ei, bi, bj, slot}, gap, ri, r[ej]);
         ++touching;
         if (++lanes.count == width)
-          flush<Commit>(law, model, lanes, out, step, pair_list, overlap_limit, note);
+          flush<Commit>(law, model, lanes, from, out, step, overlap_limit, note);
       }
     }
     if (lanes.count > 0)
-      flush_part<Commit>(law, model, lanes, out, step, pair_list, overlap_limit, note);
+      flush_part<Commit>(law, model, lanes, from, out, step, overlap_limit, note);
     lanes.close_row(out);
     return touching;
   }
@@ -137,6 +139,15 @@ class pair_lanes {
     batch load() const noexcept { return batch::load_aligned(v); }
   };
 
+  /// Where the buffered contacts' motion and histories are read from.
+  template <class Bodies, class PairList>
+  struct sources {
+    const Bodies& bodies;
+    const state::drift_motion* drift;  ///< with SeparateDrift only
+    const rolling_shares& shares;
+    PairList& pair_list;
+  };
+
   /// The touching contacts waiting for evaluation, and the row whose loads on its own body are
   /// being summed.
   struct buffer {
@@ -152,41 +163,49 @@ class pair_lanes {
     std::uint32_t row = UINT32_MAX, row_body = 0;
     vec3 row_force, row_torque;
 
-    template <class Bodies>
-    void put(std::size_t l, lane_contact c, const element_gap& gap, double ri, double rj,
-             [[maybe_unused]] const history_type& stored, const Bodies& bodies,
-             [[maybe_unused]] const state::drift_motion* drift,
-             [[maybe_unused]] const rolling_shares& shares) noexcept {
-      const std::uint32_t bi = c.body_i, bj = c.body_j;
+    /// Lane l: which contact, and what the walk's distance test found.
+    void put(std::size_t l, lane_contact c, const element_gap& gap, double ri, double rj) noexcept {
       which[l] = c;
       offset.put(l, gap.offset);
       distance2.v[l] = gap.distance2;
       radius_i.v[l] = ri;
       radius_j.v[l] = rj;
-      mass_sum.v[l] = bodies.inverse_mass[bi] + bodies.inverse_mass[bj];
-      velocity_i.put(l, bodies.velocity[bi]);
-      spin_i.put(l, bodies.angular_velocity[bi]);
-      velocity_j.put(l, bodies.velocity[bj]);
-      spin_j.put(l, bodies.angular_velocity[bj]);
-      if constexpr (!SingleElement) {
-        element_i.put(l, bodies.element_positions()[c.row]);
-        centre_i.put(l, bodies.position[bi]);
-        centre_j.put(l, bodies.position[bj]);
-      }
-      if constexpr (SeparateDrift) {
-        drift_velocity_i.put(l, drift[bi].velocity);
-        drift_spin_i.put(l, drift[bi].angular_velocity);
-        drift_velocity_j.put(l, drift[bj].velocity);
-        drift_spin_j.put(l, drift[bj].angular_velocity);
-      }
-      if constexpr (rolling::uses_contact_counts<Rolling>) {
-        share_i.v[l] = shares[bi];
-        share_j.v[l] = shares[bj];
-      }
-      if constexpr (has_history) {
-        const auto* bytes = reinterpret_cast<const unsigned char*>(&stored);
-        for (std::size_t m = 0; m < history_doubles; ++m)
-          std::memcpy(&history[m][l], bytes + m * sizeof(double), sizeof(double));
+    }
+
+    /// The lanes' bodies' motion and masses and their stored histories, read once the buffer
+    /// is evaluated: kept out of the walk, whose registers then hold the candidate loop's state
+    /// only (the walk spilled its registers around each contact when it read these itself).
+    template <class Bodies, class PairList>
+    void gather(const sources<Bodies, PairList>& from) noexcept {
+      const Bodies& bodies = from.bodies;
+      for (std::size_t l = 0; l < count; ++l) {
+        const std::uint32_t bi = which[l].body_i, bj = which[l].body_j;
+        mass_sum.v[l] = bodies.inverse_mass[bi] + bodies.inverse_mass[bj];
+        velocity_i.put(l, bodies.velocity[bi]);
+        spin_i.put(l, bodies.angular_velocity[bi]);
+        velocity_j.put(l, bodies.velocity[bj]);
+        spin_j.put(l, bodies.angular_velocity[bj]);
+        if constexpr (!SingleElement) {
+          element_i.put(l, bodies.element_positions()[which[l].row]);
+          centre_i.put(l, bodies.position[bi]);
+          centre_j.put(l, bodies.position[bj]);
+        }
+        if constexpr (SeparateDrift) {
+          drift_velocity_i.put(l, from.drift[bi].velocity);
+          drift_spin_i.put(l, from.drift[bi].angular_velocity);
+          drift_velocity_j.put(l, from.drift[bj].velocity);
+          drift_spin_j.put(l, from.drift[bj].angular_velocity);
+        }
+        if constexpr (rolling::uses_contact_counts<Rolling>) {
+          share_i.v[l] = from.shares[bi];
+          share_j.v[l] = from.shares[bj];
+        }
+        if constexpr (has_history) {
+          const auto* bytes =
+              reinterpret_cast<const unsigned char*>(&from.pair_list.history(which[l].slot));
+          for (std::size_t m = 0; m < history_doubles; ++m)
+            std::memcpy(&history[m][l], bytes + m * sizeof(double), sizeof(double));
+        }
       }
     }
 
@@ -225,34 +244,35 @@ class pair_lanes {
   };
 
   /// Evaluates the buffered contacts as one batch, adds their loads and empties the buffer.
-  template <bool Commit, class PairList, class Note>
-  static void flush(const Contact& law, const Rolling& model, buffer& b, const load_target& out,
-                    load_step step, PairList& pair_list, double overlap_limit,
-                    Note& note) noexcept {
+  template <bool Commit, class Bodies, class PairList, class Note>
+  static void flush(const Contact& law, const Rolling& model, buffer& b,
+                    const sources<Bodies, PairList>& from, const load_target& out, load_step step,
+                    double overlap_limit, Note& note) noexcept {
+    b.gather(from);
     b.pad();
-    const vector offset = b.offset.load(), element_i = b.element_i.load(),
-                 centre_i = b.centre_i.load(), centre_j = b.centre_j.load(),
-                 velocity_i = b.velocity_i.load(), spin_i = b.spin_i.load(),
-                 velocity_j = b.velocity_j.load(), spin_j = b.spin_j.load(),
-                 drift_velocity_i = b.drift_velocity_i.load(), drift_spin_i = b.drift_spin_i.load(),
-                 drift_velocity_j = b.drift_velocity_j.load(), drift_spin_j = b.drift_spin_j.load();
-    const batch distance2 = b.distance2.load(), radius_i = b.radius_i.load(),
-                radius_j = b.radius_j.load(), mass_sum = b.mass_sum.load(),
-                share_i = b.share_i.load(), share_j = b.share_j.load();
-    const pair_normal<batch> g = normal_of_pair(offset, distance2, radius_i, radius_j, mass_sum);
-    const levers lever =
+    // Aggregate locals not const: core/lanes.hpp, "Locals that are not const".
+    vector offset = b.offset.load(), element_i = b.element_i.load(), centre_i = b.centre_i.load(),
+           centre_j = b.centre_j.load(), velocity_i = b.velocity_i.load(), spin_i = b.spin_i.load(),
+           velocity_j = b.velocity_j.load(), spin_j = b.spin_j.load(),
+           drift_velocity_i = b.drift_velocity_i.load(), drift_spin_i = b.drift_spin_i.load(),
+           drift_velocity_j = b.drift_velocity_j.load(), drift_spin_j = b.drift_spin_j.load();
+    batch distance2 = b.distance2.load(), radius_i = b.radius_i.load(),
+          radius_j = b.radius_j.load(), mass_sum = b.mass_sum.load(), share_i = b.share_i.load(),
+          share_j = b.share_j.load();
+    pair_normal<batch> g = normal_of_pair(offset, distance2, radius_i, radius_j, mass_sum);
+    levers lever =
         levers_of_pair<SingleElement>(g, radius_i, radius_j, element_i, centre_i, centre_j);
-    const basic_contact_frame<batch> frame = frame_of_pair<Rolling, SeparateDrift>(
+    basic_contact_frame<batch> frame = frame_of_pair<Rolling, SeparateDrift>(
         g, lever, velocity_i, spin_i, velocity_j, spin_j, drift_velocity_i, drift_spin_i,
         drift_velocity_j, drift_spin_j, share_i, share_j);
     lane_history history{};
     if constexpr (has_history)
       std::memcpy(static_cast<void*>(&history), b.history, sizeof(lane_history));
-    const basic_contact_loads<batch> loads =
+    basic_contact_loads<batch> loads =
         resolve_contact<SeparateDrift>(law, model, frame, *b.constants, history, step);
     if constexpr (Commit && has_history)
       std::memcpy(b.history, static_cast<const void*>(&history), sizeof(lane_history));
-    const batch smaller = lane::min(radius_i, radius_j);
+    batch smaller = lane::min(radius_i, radius_j);
     if (lane::any(frame.overlap > overlap_limit * smaller))
       note_deep(b, frame.overlap, smaller, note);
 
@@ -265,13 +285,13 @@ class pair_lanes {
     torque_j.store(taken_from_j);
     for (std::size_t l = 0; l < b.count; ++l) {
       const lane_contact& c = b.which[l];
-      if constexpr (Commit) b.write_back(l, pair_list.history(c.slot));
+      if constexpr (Commit) b.write_back(l, from.pair_list.history(c.slot));
       if (c.row != b.row) {
         b.close_row(out);
         b.row = c.row;
         b.row_body = c.body_i;
       }
-      const vec3 f = force.at(l);
+      vec3 f = force.at(l);
       b.row_force += f;
       b.row_torque += torque_i.at(l);
       if constexpr (Rolling::active) b.row_torque += rolling_i.at(l);
@@ -282,11 +302,11 @@ class pair_lanes {
 
   /// flush() for a buffer that is not full (at a change of the pair constants and at the end):
   /// kept out of line, so that the walk's registers serve the one flush of full buffers.
-  template <bool Commit, class PairList, class Note>
+  template <bool Commit, class Bodies, class PairList, class Note>
   [[gnu::noinline, gnu::cold]] PEBBLE_HOT static void flush_part(
-      const Contact& law, const Rolling& model, buffer& b, const load_target& out, load_step step,
-      PairList& pair_list, double overlap_limit, Note& note) noexcept {
-    flush<Commit>(law, model, b, out, step, pair_list, overlap_limit, note);
+      const Contact& law, const Rolling& model, buffer& b, const sources<Bodies, PairList>& from,
+      const load_target& out, load_step step, double overlap_limit, Note& note) noexcept {
+    flush<Commit>(law, model, b, from, out, step, overlap_limit, note);
   }
 
   /// Hands the lanes' overlaps and smaller radii to note, for the rare batch that has a contact

@@ -56,12 +56,13 @@ class wall_walk {
       const auto& x = bodies.element_positions();
       const auto& r = bodies.element_radii();
       auto& candidates = set.candidates[w];
-      const auto surface = surface_of(set, w);
+      auto surface = surface_of(set, w);
       for (std::uint32_t k = own.first; k < own.last; ++k) {
         const std::uint32_t e = candidates.element(k);
         // One nearest-point query gives the distance and the normal (finite walls find both
         // together; asking for each would find the nearest point twice per contact).
-        const wall::surface_point nearest = wall::surface_at(set.walls[w], x[e]);
+        // Aggregate locals not const: core/lanes.hpp, "Locals that are not const".
+        wall::surface_point nearest = wall::surface_at(set.walls[w], x[e]);
         const double overlap = r[e] - nearest.distance;
         if (overlap <= 0) {
           apart(candidates.history(k));
@@ -106,9 +107,9 @@ class wall_walk {
     const auto& r = bodies.element_radii();
     const std::uint32_t b = bodies.body_of(e);
     if (violation) violation->note(b, contact_record::wall, overlap, overlap_limit_ * r[e]);
-    const vec3 arm = element_arm<SingleElement>(x[e], bodies.position[b], r[e], overlap, n);
-    const vec3 point = bodies.position[b] + arm;
-    const vec3 wall_velocity = surface.velocity_at(point);
+    vec3 arm = element_arm<SingleElement>(x[e], bodies.position[b], r[e], overlap, n);
+    vec3 point = bodies.position[b] + arm;
+    vec3 wall_velocity = surface.velocity_at(point);
     const vec3& wall_spin = surface.spin;
     const vec3& wb = bodies.angular_velocity[b];
     contact_frame frame{.normal = n,
@@ -149,7 +150,7 @@ class wall_walk {
     const auto& r = bodies.element_radii();
     const wall::mesh& mesh = set.walls[w];
     auto& list = set.candidates[w];
-    const auto surface = surface_of(set, w);
+    auto surface = surface_of(set, w);
     for (std::uint32_t k = own.first; k < own.last; ++k) {
       const std::uint32_t e = list.element(k);
       const vec3 local = mesh.to_mesh(x[e]);

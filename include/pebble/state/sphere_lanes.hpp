@@ -109,7 +109,7 @@ typename sphere_bodies<Keep>::advance_report advance_in_lanes(sphere_bodies<Keep
                                                               const std::vector<vec3>& reference,
                                                               index_range r) noexcept {
   using namespace sphere_lanes;
-  const packed g = repeated(gravity);
+  packed g = repeated(gravity);
   const double spin_time = before + after;
   batch largest(0.0), checksum(0.0);
   std::uint32_t i = r.first;
@@ -124,7 +124,7 @@ typename sphere_bodies<Keep>::advance_report advance_in_lanes(sphere_bodies<Keep
     packed offset;
     for (std::size_t k = 0; k < 3; ++k) {
       const batch a = g.c[k] + inverse_mass.c[k] * force.c[k];
-      const batch v = velocity.c[k] + before * a;
+      batch v = velocity.c[k] + before * a;
       position.c[k] += drift_time * v;
       velocity.c[k] = v + after * a;
       if constexpr (sphere_bodies<Keep>::separate_drift) {

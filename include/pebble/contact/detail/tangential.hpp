@@ -53,7 +53,7 @@ vec3_of<T> spring_force(basic_tangential_spring<T>& spring, const basic_geometry
   const T f2 = f.squaredNorm();
   const auto sliding = f2 > friction_limit * friction_limit;
   if (lane::any(sliding)) {
-    const vec3_of<T> capped = f * (friction_limit / lane::sqrt(lane::choose(sliding, f2, T(1.0))));
+    vec3_of<T> capped = f * (friction_limit / lane::sqrt(lane::choose(sliding, f2, T(1.0))));
     f = lane::choose(sliding, capped, f);
     xi = lane::choose(sliding, vec3_of<T>(capped * (-1.0 / stiffness)), xi);
   }

@@ -181,7 +181,8 @@ struct splitting {
       const lane x = (0.5 * t) * body[k] * inverse[k];
       const lane u = x * (1 + x * x * (1.0 / 3));
       // q <- q (1, u e_k) = (w - u v_k, v + u (w e_k + v x e_k)); v x e_k: v_b at a, -v_a at b.
-      const lane w_next = w - u * v[k], va = v[a];
+      // w_next, va, la and lb not const: core/lanes.hpp, "Locals that are not const".
+      lane w_next = w - u * v[k], va = v[a];
       v[k] += u * w;
       v[a] += u * v[b];
       v[b] -= u * va;
@@ -190,7 +191,7 @@ struct splitting {
       // sin = 2u/(1 + u^2), in the plane of the other two axes.
       const lane u2 = u * u, d = (1 + u2).inverse();
       const lane c = (1 - u2) * d, s = 2 * u * d;
-      const lane la = body[a], lb = body[b];
+      lane la = body[a], lb = body[b];
       body[a] = c * la + s * lb;
       body[b] = c * lb - s * la;
     };
