@@ -116,8 +116,17 @@ struct clump_traits<shape::clump> {
   static vec3 place_in(const vec3& centre, const frame& r, const offset& x) noexcept {
     return centre + r * x;
   }
+  /// w = R diag(1/I) R^T L, written out in the order Eigen's products r^T l and r b sum in:
+  /// through Eigen's expressions GCC 12 paired the components in vector registers assembled on
+  /// the stack, whose loads then waited on the stores of their halves (a fifth of the clumps'
+  /// advance, measured with perf).
   static vec3 velocity_in(const frame& r, const vec3& l, const inverse_inertia& inv) noexcept {
-    return r * inv.cwiseProduct(r.transpose() * l);
+    const double b0 = inv.x() * ((r(0, 0) * l.x() + r(1, 0) * l.y()) + r(2, 0) * l.z());
+    const double b1 = inv.y() * ((r(0, 1) * l.x() + r(1, 1) * l.y()) + r(2, 1) * l.z());
+    const double b2 = inv.z() * ((r(0, 2) * l.x() + r(1, 2) * l.y()) + r(2, 2) * l.z());
+    return {(r(0, 0) * b0 + r(0, 1) * b1) + r(0, 2) * b2,
+            (r(1, 0) * b0 + r(1, 1) * b1) + r(1, 2) * b2,
+            (r(2, 0) * b0 + r(2, 1) * b1) + r(2, 2) * b2};
   }
   static vec3 momentum(const orientation& q, const vec3& w, const inverse_inertia& inv) noexcept {
     return q * (q.conjugate() * w).cwiseQuotient(inv);
