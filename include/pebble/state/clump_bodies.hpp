@@ -118,8 +118,8 @@ struct clump_traits<shape::clump> {
   }
   /// w = R diag(1/I) R^T L, written out in the order Eigen's products r^T l and r b sum in:
   /// through Eigen's expressions GCC 12 paired the components in vector registers assembled on
-  /// the stack, whose loads then waited on the stores of their halves (a fifth of the clumps'
-  /// advance, measured with perf).
+  /// the stack, whose loads then waited on the stores of their halves (the tri-sphere clumps'
+  /// advance took 15 % longer; docs/benchmarks.md).
   static vec3 velocity_in(const frame& r, const vec3& l, const inverse_inertia& inv) noexcept {
     const double b0 = inv.x() * ((r(0, 0) * l.x() + r(1, 0) * l.y()) + r(2, 0) * l.z());
     const double b1 = inv.y() * ((r(0, 1) * l.x() + r(1, 1) * l.y()) + r(2, 1) * l.z());
