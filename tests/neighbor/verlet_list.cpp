@@ -68,7 +68,7 @@ TEST_CASE("the Verlet list holds exactly the pairs within the skin (size ratios 
       random_packing(2000, ratio, seed, x, r);
       neighbor::verlet_list<counted_history> list;
       const double skin = 0.0005;
-      list.build(x, r, skin, [](std::uint32_t, std::uint32_t) { return true; });
+      list.build(x, r, skin, [](std::uint32_t i) { return i + 1; });
       const pair_set expected = brute_force(x, r, skin);
       REQUIRE(expected.size() > 1000);
       CHECK(listed(list) == expected);
@@ -86,7 +86,7 @@ TEST_CASE("an outlying particle does not break the search (the grid coarsens ins
   x.emplace_back(1e4, -3e3, 7e2);  // far away: the bounding box becomes huge
   r.push_back(0.005);
   neighbor::verlet_list<counted_history> list;
-  list.build(x, r, 0.001, [](std::uint32_t, std::uint32_t) { return true; });
+  list.build(x, r, 0.001, [](std::uint32_t i) { return i + 1; });
   CHECK(listed(list) == brute_force(x, r, 0.001));
 }
 
@@ -111,7 +111,7 @@ struct tagged_packing {
       for (std::uint32_t s = list.row_begin(i); s < list.row_end(i); ++s)
         list.history(s).value = tag(i, list.neighbor(s));
   }
-  static bool any_pair(std::uint32_t, std::uint32_t) { return true; }
+  static std::uint32_t any_pair(std::uint32_t i) { return i + 1; }
 };
 
 }  // namespace
@@ -216,7 +216,7 @@ TEST_CASE("a list built in pieces, in any order, equals one built whole") {
   std::vector<double> r;
   random_packing(1500, 5, 6, x, r);
   const double skin = 0.0008;
-  const auto any = [](std::uint32_t, std::uint32_t) { return true; };
+  const auto any = [](std::uint32_t i) { return i + 1; };
   const auto backwards = [](unsigned parts) {
     return [parts](auto& task) {
       for (unsigned p = parts; p-- > 0;) task(p);

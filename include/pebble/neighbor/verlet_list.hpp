@@ -18,20 +18,22 @@ namespace pebble::neighbor {
 template <class History>
 class verlet_list {
  public:
-  /// Rebuilds the list for elements at `positions` with `radii`: a pair is a candidate when its
-  /// surface gap is below `skin`. `separate(i, j)` says whether two elements may touch (false
-  /// for elements of one body). Histories of pairs in both the old and new lists are kept.
-  template <class Separate>
+  /// Rebuilds the list for elements at `positions` with `radii`: a pair (i, j) is a candidate
+  /// when j >= first_partner(i) and its surface gap is below `skin`. first_partner(i) > i is the
+  /// first element that may touch i: the elements of one body are numbered consecutively, so it
+  /// is the first element after i's body (i + 1 for spheres). Histories of pairs in both the old
+  /// and new lists are kept.
+  template <class FirstPartner>
   void build(const std::vector<vec3>& positions, const std::vector<double>& radii, double skin,
-             Separate&& separate) {
-    build(positions, radii, skin, separate, 1, [](auto& task) { task(0u); });
+             FirstPartner&& first_partner) {
+    build(positions, radii, skin, first_partner, 1, [](auto& task) { task(0u); });
   }
 
   /// The same, with the rows found in `parts` consecutive pieces: run(task) must call task(p)
   /// once for every p in [0, parts), in any order or concurrently.
-  template <class Separate, class Run>
+  template <class FirstPartner, class Run>
   void build(const std::vector<vec3>& positions, const std::vector<double>& radii, double skin,
-             Separate&& separate, unsigned parts, Run&& run) {
+             FirstPartner&& first_partner, unsigned parts, Run&& run) {
     const auto n = static_cast<std::uint32_t>(positions.size());
     double largest = 0;
     for (double r : radii) largest = std::max(largest, r);
@@ -53,19 +55,20 @@ class verlet_list {
         const std::size_t row_start = used;
         const vec3 xi = positions[i];
         const double ri = radii[i];
+        const std::uint32_t partner = first_partner(i);
         grid_.for_each_range_near(xi, [&](std::uint32_t first, std::uint32_t last) {
           if (found.size() < used + (last - first))
             found.resize(std::max(2 * found.size(), used + (last - first)));
           // Every candidate is written and kept by advancing `used` or not: about half of
-          // them fail j > i and most of the rest the distance, in no pattern a branch
-          // predictor learns.
+          // them come before the partners of i and most of the rest fail the distance, in no
+          // pattern a branch predictor learns.
           std::uint32_t* out = found.data();
           for (std::uint32_t k = first; k < last; ++k) {
             const std::uint32_t j = order[k];
             const double reach = ri + radii[j] + skin;
             out[used] = j;
             used += static_cast<std::size_t>(
-                (j > i) & ((positions[j] - xi).squaredNorm() < reach * reach) & separate(i, j));
+                (j >= partner) & ((positions[j] - xi).squaredNorm() < reach * reach));
           }
         });
         std::sort(found.begin() + static_cast<std::ptrdiff_t>(row_start),

@@ -124,7 +124,7 @@ class neighbor_tracker {
     const unsigned threads = team.threads();
     pairs_.build(
         x, r, skin_,
-        [&](std::uint32_t i, std::uint32_t j) { return bodies.body_of(i) != bodies.body_of(j); },
+        [&](std::uint32_t i) { return bodies.first_element(bodies.body_of(i) + 1); },
         threads, [&](auto& task) { team.in_parallel(task); });
     reference_.resize(x.size());
     auto walls_and_references = [&](unsigned t) {
