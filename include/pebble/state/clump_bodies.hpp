@@ -13,6 +13,7 @@
 #include <pebble/shape/axisymmetric_clump.hpp>
 #include <pebble/shape/clump.hpp>
 #include <pebble/state/body_store.hpp>
+#include <pebble/state/clump_traits.hpp>
 #include <pebble/state/sphere_bodies.hpp>
 
 #include <algorithm>
@@ -26,112 +27,6 @@
 namespace pebble::state {
 
 namespace rotation = pebble::integrate::rotation;
-
-/// What differs between the two clump shapes: how an orientation is stored and applied.
-template <class Shape>
-struct clump_traits;
-
-template <>
-struct clump_traits<shape::axisymmetric_clump> {
-  using orientation = vec3;  // the unit axis
-  using inverse_inertia = rotation::axial_inverse_inertia;
-  using offset = double;  // along the axis
-
-  static std::vector<offset> offsets(const shape::axisymmetric_clump& s) {
-    std::vector<offset> out;
-    for (const auto& e : s.elements()) out.push_back(e.offset);
-    return out;
-  }
-  static std::vector<double> radii(const shape::axisymmetric_clump& s) {
-    std::vector<double> out;
-    for (const auto& e : s.elements()) out.push_back(e.radius);
-    return out;
-  }
-  static inverse_inertia inverse(const shape::axisymmetric_clump& s, double density) {
-    return {1 / (density * s.axial_inertia()), 1 / (density * s.transverse_inertia())};
-  }
-  static double largest(const inverse_inertia& inv) { return std::max(inv.axial, inv.transverse); }
-  /// The unit axis along `axis`; throws for a zero or non-finite one.
-  static orientation normalised(const std::string& where, const vec3& axis) {
-    pebble::detail::require_finite_vector(where + " axis", axis);
-    const double length = axis.norm();
-    if (!(length > 0))
-      throw invalid_parameter(
-          pebble::detail::concat(where, " axis has length ", length, "; allowed range (0, inf)"));
-    return axis / length;
-  }
-  static vec3 place(const vec3& centre, const orientation& axis, offset z) noexcept {
-    return centre + z * axis;
-  }
-  /// What placing elements and deriving w need from an orientation, computed once per body.
-  using frame = vec3;
-  static const frame& frame_of(const orientation& axis) noexcept { return axis; }
-  static vec3 place_in(const vec3& centre, const frame& axis, offset z) noexcept {
-    return centre + z * axis;
-  }
-  static vec3 velocity_in(const frame& axis, const vec3& l, const inverse_inertia& inv) noexcept {
-    return rotation::angular_velocity(axis, l, inv);
-  }
-  /// L = I w.
-  static vec3 momentum(const orientation& axis, const vec3& w,
-                       const inverse_inertia& inv) noexcept {
-    return w / inv.transverse + (1 / inv.axial - 1 / inv.transverse) * w.dot(axis) * axis;
-  }
-};
-
-template <>
-struct clump_traits<shape::clump> {
-  using orientation = rotation::quaternion;
-  using inverse_inertia = vec3;  // 1 / principal moments
-  using offset = vec3;
-
-  static std::vector<offset> offsets(const shape::clump& s) {
-    std::vector<offset> out;
-    for (const auto& e : s.elements()) out.push_back(e.centre);
-    return out;
-  }
-  static std::vector<double> radii(const shape::clump& s) {
-    std::vector<double> out;
-    for (const auto& e : s.elements()) out.push_back(e.radius);
-    return out;
-  }
-  static inverse_inertia inverse(const shape::clump& s, double density) {
-    return (density * s.principal_inertia()).cwiseInverse();
-  }
-  static double largest(const inverse_inertia& inv) { return inv.maxCoeff(); }
-  /// The unit quaternion along q; throws for a zero or non-finite one.
-  static orientation normalised(const std::string& where, const orientation& q) {
-    const double length = q.norm();
-    if (!std::isfinite(length) || !(length > 0))
-      throw invalid_parameter(pebble::detail::concat(where, " orientation quaternion has norm ",
-                                                     length, "; allowed range (0, inf), finite"));
-    return q.normalized();
-  }
-  static vec3 place(const vec3& centre, const orientation& q, const offset& x) noexcept {
-    return centre + q * x;
-  }
-  /// The rotation matrix: one conversion per body, then 9 multiplications per vector.
-  using frame = mat3;
-  static frame frame_of(const orientation& q) noexcept { return q.toRotationMatrix(); }
-  static vec3 place_in(const vec3& centre, const frame& r, const offset& x) noexcept {
-    return centre + r * x;
-  }
-  /// w = R diag(1/I) R^T L, written out in the order Eigen's products r^T l and r b sum in:
-  /// through Eigen's expressions GCC 12 paired the components in vector registers assembled on
-  /// the stack, whose loads then waited on the stores of their halves (the tri-sphere clumps'
-  /// advance took 15 % longer; docs/benchmarks.md).
-  static vec3 velocity_in(const frame& r, const vec3& l, const inverse_inertia& inv) noexcept {
-    const double b0 = inv.x() * ((r(0, 0) * l.x() + r(1, 0) * l.y()) + r(2, 0) * l.z());
-    const double b1 = inv.y() * ((r(0, 1) * l.x() + r(1, 1) * l.y()) + r(2, 1) * l.z());
-    const double b2 = inv.z() * ((r(0, 2) * l.x() + r(1, 2) * l.y()) + r(2, 2) * l.z());
-    return {(r(0, 0) * b0 + r(0, 1) * b1) + r(0, 2) * b2,
-            (r(1, 0) * b0 + r(1, 1) * b1) + r(1, 2) * b2,
-            (r(2, 0) * b0 + r(2, 1) * b1) + r(2, 2) * b2};
-  }
-  static vec3 momentum(const orientation& q, const vec3& w, const inverse_inertia& inv) noexcept {
-    return q * (q.conjugate() * w).cwiseQuotient(inv);
-  }
-};
 
 /// Whether Rotation can turn the orientation of Shape, with the sentence that says what it lacks.
 template <class Shape, class Rotation>
