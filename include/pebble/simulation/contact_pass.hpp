@@ -3,8 +3,8 @@
 // thread's share, through the contact law and rolling model it holds, and the visitor of the
 // touching contacts that observers use. Both walk the contacts the same two ways (walk_pairs
 // here, and wall_walk.hpp), the places the scalar contact frames are built; with VectorContacts
-// the pair contacts of a step go to the lane kernel (pair_lanes.hpp), whose frames follow the
-// same operations (pair_frame.hpp; the tests hold the two to the bit). The bodies, lists,
+// the pair contacts of a step go to the lane kernel (pair_lanes.hpp). Both pair walks build
+// their frames with pair_frame.hpp (the tests hold the two to the bit). The bodies, lists,
 // walls, pair constants, rolling shares, ledger and the share's load target are given to it.
 #include <pebble/core/contact_history.hpp>
 #include <pebble/core/index_range.hpp>
@@ -22,9 +22,7 @@
 #include <pebble/state/sphere_bodies.hpp>
 
 #include <algorithm>
-#include <cmath>
 #include <cstdint>
-#include <tuple>
 
 namespace pebble::detail {
 
@@ -144,7 +142,7 @@ class contact_pass {
       // Aggregate locals not const: core/lanes.hpp, "Locals that are not const".
       vec3 xi = x[ei], centre_i = bodies.position[bi];
       vec3 vi = bodies.velocity[bi], wi = bodies.angular_velocity[bi];
-      [[maybe_unused]] vec3 drift_vi, drift_wi;
+      vec3 drift_vi = vec3::Zero(), drift_wi = vec3::Zero();  // read with SeparateDrift only
       if constexpr (SeparateDrift) {
         drift_vi = drift[bi].velocity;
         drift_wi = drift[bi].angular_velocity;
@@ -162,47 +160,20 @@ class contact_pass {
           continue;
         }
         const std::uint32_t bj = bodies.body_of(ej);
-        // The frame as pair_frame.hpp builds it, spelled out here so that it stays in registers.
-        const double reach = ri + rj, distance = std::sqrt(gap.distance2);
-        const double overlap = reach - distance;
-        if (violation) note_overlap(*violation, bi, bj, overlap, std::min(ri, rj));
-        // 1/distance, R* = r_i r_j / reach and m* = 1 / (1/m_i + 1/m_j) from one division.
-        const double mass_sum = inv_mi + bodies.inverse_mass[bj];
-        const double reciprocal = 1 / (distance * reach * mass_sum);
-        vec3 n = gap.offset * (reach * mass_sum * reciprocal);
-        levers_type levers = [&]() -> levers_type {
-          if constexpr (SingleElement) {
-            return {n, ri - 0.5 * overlap, rj - 0.5 * overlap};
-          } else {
-            vec3 arm_i = element_arm<SingleElement>(xi, centre_i, ri, overlap, n);
-            return {arm_i, (centre_i + arm_i) - bodies.position[bj]};
-          }
-        }();
-        const vec3& wj = bodies.angular_velocity[bj];
-        contact_frame frame{n,
-                            overlap,
-                            levers.relative_velocity(vi, wi, bodies.velocity[bj], wj),
-                            vec3{},
-                            ri * rj * distance * mass_sum * reciprocal,
-                            distance * reach * reciprocal,
-                            wi,
-                            wj,
-                            vec3{},
-                            vec3{},
-                            0.0,
-                            0.0,
-                            0.0};
-        if constexpr (rolling::uses_contact_counts<Rolling>)
-          frame.shared_inverse_inertia = 2 * std::max(share_i, shares[bj]);
-        if constexpr (rolling::uses_arm_lengths<Rolling>)
-          std::tie(frame.arm_length_i, frame.arm_length_j) = levers.arm_lengths();
+        // The frame of pair_frame.hpp, as the lane kernel builds it (its locals not const).
+        pair_normal<double> g =
+            normal_of_pair(gap.offset, gap.distance2, ri, rj, inv_mi + bodies.inverse_mass[bj]);
+        if (violation) note_overlap(*violation, bi, bj, g.overlap, std::min(ri, rj));
+        levers_type levers =
+            levers_of_pair<SingleElement>(g, ri, rj, xi, centre_i, bodies.position[bj]);
+        vec3 drift_vj = vec3::Zero(), drift_wj = vec3::Zero();
         if constexpr (SeparateDrift) {
-          const vec3& drift_wj = drift[bj].angular_velocity;
-          frame.drift_velocity =
-              levers.relative_velocity(drift_vi, drift_wi, drift[bj].velocity, drift_wj);
-          frame.drift_angular_velocity_i = drift_wi;
-          frame.drift_angular_velocity_j = drift_wj;
+          drift_vj = drift[bj].velocity;
+          drift_wj = drift[bj].angular_velocity;
         }
+        contact_frame frame = frame_of_pair<Rolling, SeparateDrift>(
+            g, levers, vi, wi, bodies.velocity[bj], bodies.angular_velocity[bj], drift_vi, drift_wi,
+            drift_vj, drift_wj, share_i, rolling_share(shares, bj));
         touching(slot, frame, levers, pairs_of_i[bodies.material[bj]], bi, bj, force_i, torque_i);
       }
       row_done(bi, force_i, torque_i);

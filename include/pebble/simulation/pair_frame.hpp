@@ -1,11 +1,10 @@
 #pragma once
-// The element-element contact frame of the lane kernel (pair_lanes.hpp), over its number type
-// (core/lanes.hpp): from two touching elements' centres and radii and their bodies' motion to
-// the contact frame and lever arms the laws and the loads need, in three steps (normal, levers,
-// frame). The scalar walk of contact_pass.hpp spells out the same operations in place: built by
-// these functions, its frame stayed in memory instead of registers (GCC 12: 3.5 % more
-// instructions per step of the settled bed, measured with callgrind). tests/laws/lanes.cpp and
-// tests/bench/baseline_matches.cpp hold the two to the bit.
+// The element-element contact frame of both pair walks, over their number type (core/lanes.hpp:
+// double in contact_pass.hpp, a batch in pair_lanes.hpp): from two touching elements' centres
+// and radii and their bodies' motion to the contact frame and lever arms the laws and the loads
+// need, in three steps (normal, levers, frame). Their results are taken into locals that are not
+// const (core/lanes.hpp), which keeps them in registers. tests/laws/lanes.cpp and
+// tests/bench/baseline_matches.cpp hold the two walks to the bit.
 #include <pebble/core/lanes.hpp>
 #include <pebble/detail/contact_kernel.hpp>
 #include <pebble/rolling/geometry.hpp>
