@@ -9,13 +9,23 @@
 #include <pebble/shape/axisymmetric_clump.hpp>
 #include <pebble/shape/clump.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace pebble::state {
 
 namespace rotation = pebble::integrate::rotation;
+
+/// of(e) for each element e of a clump shape, in the shape's order.
+template <class Shape, class Of>
+auto of_elements(const Shape& s, Of&& of) {
+  std::vector<std::decay_t<decltype(of(s.elements().front()))>> out;
+  for (const auto& e : s.elements()) out.push_back(of(e));
+  return out;
+}
 
 /// What differs between the two clump shapes: how an orientation is stored and applied.
 template <class Shape>
@@ -28,14 +38,10 @@ struct clump_traits<shape::axisymmetric_clump> {
   using offset = double;  // along the axis
 
   static std::vector<offset> offsets(const shape::axisymmetric_clump& s) {
-    std::vector<offset> out;
-    for (const auto& e : s.elements()) out.push_back(e.offset);
-    return out;
+    return of_elements(s, [](const auto& e) { return e.offset; });
   }
   static std::vector<double> radii(const shape::axisymmetric_clump& s) {
-    std::vector<double> out;
-    for (const auto& e : s.elements()) out.push_back(e.radius);
-    return out;
+    return of_elements(s, [](const auto& e) { return e.radius; });
   }
   static inverse_inertia inverse(const shape::axisymmetric_clump& s, double density) {
     return {1 / (density * s.axial_inertia()), 1 / (density * s.transverse_inertia())};
@@ -76,14 +82,10 @@ struct clump_traits<shape::clump> {
   using offset = vec3;
 
   static std::vector<offset> offsets(const shape::clump& s) {
-    std::vector<offset> out;
-    for (const auto& e : s.elements()) out.push_back(e.centre);
-    return out;
+    return of_elements(s, [](const auto& e) { return e.centre; });
   }
   static std::vector<double> radii(const shape::clump& s) {
-    std::vector<double> out;
-    for (const auto& e : s.elements()) out.push_back(e.radius);
-    return out;
+    return of_elements(s, [](const auto& e) { return e.radius; });
   }
   static inverse_inertia inverse(const shape::clump& s, double density) {
     return (density * s.principal_inertia()).cwiseInverse();
