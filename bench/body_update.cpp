@@ -1,7 +1,8 @@
 // Cost per body of the body passes (docs/benchmarks.md): one orientation update for each
 // rotation scheme, on the batch layout the clump state uses, and the fused advance (kicks,
-// drift, turn, element placement) of tri-sphere clumps. 4096 bodies with random orientations
-// and angular momenta turning by about 0.01 rad per step, as in a dense DEM bed.
+// drift, turn, element placement) of tri-sphere clumps, scalar and in lanes. 4096 bodies with
+// random orientations and angular momenta turning by about 0.01 rad per step, as in a dense DEM
+// bed.
 #include <pebble/clumps.hpp>
 
 #include <benchmark/benchmark.h>
@@ -55,8 +56,9 @@ void turn(benchmark::State& state, const vec3& inverse) {
   state.SetItemsProcessed(state.iterations() * static_cast<long>(b.orientation.size()));
 }
 
-/// One advance of 4096 tri-sphere clumps (3 elements each) under random loads.
-template <class Rotation>
+/// One advance of 4096 tri-sphere clumps (3 elements each) under random loads; with Lanes,
+/// the pass in lanes that bundles with vector_contacts take (state/clump_lanes.hpp).
+template <class Rotation, bool Lanes = false>
 void advance(benchmark::State& state) {
   const double side = 0.005, height = side * std::sqrt(3.0) / 2;
   const vec3 centroid(side / 2, height / 3, 0);
@@ -78,8 +80,8 @@ void advance(benchmark::State& state) {
   const std::vector<vec3> reference = bodies.element_position;
   const double h = 1.86e-5;  // 0.2 T_R of the LAMMPS comparison scene
   for (auto _ : state) {
-    const auto report =
-        bodies.advance(0.5 * h, h, 0.5 * h, vec3(0, 0, -9.81), reference, bodies.all());
+    const auto report = state::advance_bodies<Lanes>(bodies, 0.5 * h, h, 0.5 * h, vec3(0, 0, -9.81),
+                                                     reference, bodies.all());
     benchmark::DoNotOptimize(report);
   }
   state.SetItemsProcessed(state.iterations() * static_cast<long>(bodies.size()));
@@ -98,6 +100,8 @@ int main(int argc, char** argv) {
   benchmark::RegisterBenchmark("turn/direction_cosines", turn<rotation::direction_cosines>,
                                asymmetric);
   benchmark::RegisterBenchmark("advance/tri_sphere_clump/splitting", advance<rotation::splitting>);
+  benchmark::RegisterBenchmark("advance/tri_sphere_clump/splitting/lanes",
+                               advance<rotation::splitting, PEBBLE_HAS_LANES>);
   benchmark::RegisterBenchmark("advance/tri_sphere_clump/explicit_quaternion",
                                advance<rotation::explicit_quaternion>);
   benchmark::Initialize(&argc, argv);

@@ -16,7 +16,7 @@
 // Its vector locals that GCC 12 would keep on the stack when const are not const, as in pebble's
 // kernels (core/lanes.hpp, "Locals that are not const"), so that neither side pays for it.
 #include <pebble/core/vec3.hpp>
-#include <pebble/state/sphere_lanes.hpp>
+#include <pebble/state/packed_lanes.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -279,9 +279,9 @@ class hertz_baseline {
 
   /// Body i's place in `width` packed vectors. The shuffles between packed vectors and lanes
   /// (per-body scalars spread over the three batches, one component of each vector per lane)
-  /// are pebble's (state/sphere_lanes.hpp): data movement, no physics.
+  /// are pebble's (state/packed_lanes.hpp): data movement, no physics.
   static double* flat(std::vector<vec3>& a, std::size_t i) { return a[i].data(); }
-  using packed = state::sphere_lanes::packed;
+  using packed = state::packed_lanes::packed;
 
   /// The first loop of step() on whole batches of bodies; returns the largest squared
   /// displacement and leaves i at the first body left for the scalar loop.
@@ -291,8 +291,8 @@ class hertz_baseline {
     batch moved(0.0);
     for (; i + width <= x_.size(); i += width) {
       const auto index = static_cast<std::uint32_t>(i);
-      const packed m = state::sphere_lanes::spread_scalars(inv_m_, index);
-      const packed inertia = state::sphere_lanes::spread_scalars(inv_i_, index);
+      const packed m = state::packed_lanes::spread_scalars(inv_m_, index);
+      const packed inertia = state::packed_lanes::spread_scalars(inv_i_, index);
       packed offset;
       for (std::size_t k = 0; k < 3; ++k) {
         const std::size_t o = k * width;
@@ -312,7 +312,7 @@ class hertz_baseline {
         t.store_unaligned(flat(t_prev_, i) + o);
         offset.c[k] = x - batch::load_unaligned(flat(x_ref_, i) + o);
       }
-      using state::sphere_lanes::component;
+      using state::packed_lanes::component;
       const batch dx = component<0>(offset), dy = component<1>(offset), dz = component<2>(offset);
       moved = xsimd::max(moved, (dx * dx + dy * dy) + dz * dz);  // the order of squaredNorm()
     }
@@ -325,8 +325,8 @@ class hertz_baseline {
   void correct_in_lanes(double half, std::size_t& i) {
     for (; i + width <= x_.size(); i += width) {
       const auto index = static_cast<std::uint32_t>(i);
-      const packed m = state::sphere_lanes::spread_scalars(inv_m_, index);
-      const packed inertia = state::sphere_lanes::spread_scalars(inv_i_, index);
+      const packed m = state::packed_lanes::spread_scalars(inv_m_, index);
+      const packed inertia = state::packed_lanes::spread_scalars(inv_i_, index);
       for (std::size_t k = 0; k < 3; ++k) {
         const std::size_t o = k * width;
         const batch df =

@@ -13,3 +13,4 @@
 #include <pebble/shape/generate/profile.hpp>
 #include <pebble/shape/generate/sand.hpp>
 #include <pebble/state/clump_bodies.hpp>
+#include <pebble/state/clump_lanes.hpp>

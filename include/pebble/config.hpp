@@ -33,8 +33,8 @@ struct defaults {
   static constexpr bool energy_ledger = false;
   /// Evaluate the element-element contacts a batch at a time, one contact per lane of the
   /// widest double registers the build targets (core/lanes.hpp, simulation/pair_lanes.hpp;
-  /// needs xsimd); spheres also take their body passes in lanes (state/sphere_lanes.hpp). The
-  /// results are those of the scalar path (docs/benchmarks.md measures both).
+  /// needs xsimd); the bodies also take their fused body passes in lanes (state/body_passes.hpp).
+  /// The results are those of the scalar path (docs/benchmarks.md measures both).
   static constexpr bool vector_contacts = false;
 };
 

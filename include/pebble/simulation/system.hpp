@@ -5,7 +5,7 @@
 // is the caller's: `evaluate(history_step)`.
 #include <pebble/core/index_range.hpp>
 #include <pebble/core/vec3.hpp>
-#include <pebble/state/sphere_lanes.hpp>
+#include <pebble/state/body_passes.hpp>
 
 #include <cstdint>
 
@@ -36,7 +36,7 @@ void for_bodies(Work& work, Bodies& bodies, F&& f) {
 
 /// KeepsPreviousLoads: the integrator predicts velocities and corrects them after the next
 /// evaluation (integrate::Integrator::keeps_previous_loads). Lanes: the fused body passes run in
-/// lanes where the bodies have such passes (state/sphere_lanes.hpp).
+/// lanes where the bodies have such passes (state/body_passes.hpp).
 template <bool KeepsPreviousLoads, class Bodies, class Walls, class Tracker, class Work,
           class Ledger, class Evaluate, bool Lanes = false>
 struct system {

@@ -230,10 +230,15 @@ struct clump_bodies {
   template <class Placed>
   void place_elements(std::uint32_t b, const vec3& x, const typename traits::frame& f,
                       Placed&& placed) noexcept {
-    const auto& offsets = types[classes[body_class[b]].type].offsets;
-    for (std::uint32_t e = element_begin[b], k = 0; e < element_begin[b + 1]; ++e, ++k) {
-      const vec3 p = traits::place_in(x, f, offsets[k]);
-      element_position[e] = p;
+    // The arrays are read through locals: Eigen's stores may alias anything, so a vector's data
+    // pointer or bound read in the loop was read again after every store (the clump scene of
+    // bench/lammps/ ran 3 % slower).
+    const typename traits::offset* offset = types[classes[body_class[b]].type].offsets.data();
+    vec3* positions = element_position.data();
+    const std::uint32_t last = element_begin[b + 1];
+    for (std::uint32_t e = element_begin[b]; e < last; ++e, ++offset) {
+      vec3 p = traits::place_in(x, f, *offset);
+      positions[e] = p;
       placed(e, p);
     }
   }
@@ -306,9 +311,23 @@ struct clump_bodies {
                                     const vec3& gravity, const std::vector<vec3>& reference,
                                     index_range r) noexcept {
     // First the turning at the half-step angular momentum, several bodies at a time where the
-    // scheme can interleave them, then everything else.
-    for (std::uint32_t b = r.first; b < r.last; ++b) angular_momentum[b] += before * torque[b];
+    // scheme can interleave them, then everything else. (Taken in blocks of the turn's eight
+    // bodies, while their state is in the nearest cache, the pass took 5 % longer.)
+    kick_spin(before, r);
     turn(drift_time, r);
+    return advance_turned(before, drift_time, after, gravity, reference, r);
+  }
+
+  /// The first part of advance: L += h T.
+  PEBBLE_HOT void kick_spin(double h, index_range r) noexcept {
+    for (std::uint32_t b = r.first; b < r.last; ++b) angular_momentum[b] += h * torque[b];
+  }
+
+  /// The rest of advance, after the spin kick and the turn (state/clump_lanes.hpp runs it on
+  /// the bodies that fill no batch).
+  PEBBLE_HOT advance_report advance_turned(double before, double drift_time, double after,
+                                           const vec3& gravity, const std::vector<vec3>& reference,
+                                           index_range r) noexcept {
     double largest = 0, checksum = 0;
     // The new state is kept in locals and only stored: read back, a vector stored in parts
     // cannot be forwarded to its load, which stalled this loop.
@@ -326,9 +345,10 @@ struct clump_bodies {
       velocity[b] = v;
       angular_momentum[b] = l;
       angular_velocity[b] = traits::velocity_in(frame, l, inverse_inertia(b));
-      place_elements(b, x, frame, [&](std::uint32_t e, const vec3& placed) {
-        largest = std::max(largest, (placed - reference[e]).squaredNorm());
-      });
+      place_elements(b, x, frame,
+                     [&, from = reference.data()](std::uint32_t e, const vec3& placed) {
+                       largest = std::max(largest, (placed - from[e]).squaredNorm());
+                     });
       checksum += v.sum() + l.sum();
     }
     return {largest, std::isfinite(checksum) && std::isfinite(largest)};

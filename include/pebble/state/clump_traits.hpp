@@ -65,8 +65,10 @@ struct clump_traits<shape::axisymmetric_clump> {
   static vec3 place_in(const vec3& centre, const frame& axis, offset z) noexcept {
     return centre + z * axis;
   }
-  static vec3 velocity_in(const frame& axis, const vec3& l, const inverse_inertia& inv) noexcept {
-    return rotation::angular_velocity(axis, l, inv);
+  /// w = I^-1 L (integrate/rotation/inertia.hpp), over doubles or lanes (state/clump_lanes.hpp).
+  template <class Vector, class Inverse>
+  static Vector velocity_in(const Vector& axis, const Vector& l, const Inverse& inv) noexcept {
+    return inv.transverse * l + (inv.axial - inv.transverse) * l.dot(axis) * axis;
   }
   /// L = I w.
   static vec3 momentum(const orientation& axis, const vec3& w,
@@ -104,7 +106,31 @@ struct clump_traits<shape::clump> {
   }
   /// The rotation matrix: one conversion per body, then 9 multiplications per vector.
   using frame = mat3;
-  static frame frame_of(const orientation& q) noexcept { return q.toRotationMatrix(); }
+  static frame frame_of(const orientation& q) noexcept {
+    rotation_of<double> r = rotation_from(q.w(), q.x(), q.y(), q.z());
+    frame f;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) f(i, j) = r(i, j);
+    return f;
+  }
+  /// A rotation matrix over doubles or lanes (state/clump_lanes.hpp).
+  template <class T>
+  struct rotation_of {
+    T m[3][3];
+    const T& operator()(int i, int j) const noexcept { return m[i][j]; }
+  };
+  /// The matrix of the unit quaternion (w, x, y, z) by the operations of Eigen's
+  /// toRotationMatrix, in its order, so that the lanes and the scalar path agree to the bit.
+  template <class T>
+  static rotation_of<T> rotation_from(const T& w, const T& x, const T& y, const T& z) noexcept {
+    T tx = 2.0 * x, ty = 2.0 * y, tz = 2.0 * z;
+    T twx = tx * w, twy = ty * w, twz = tz * w;
+    T txx = tx * x, txy = ty * x, txz = tz * x;
+    T tyy = ty * y, tyz = tz * y, tzz = tz * z;
+    return {{{1.0 - (tyy + tzz), txy - twz, txz + twy},
+             {txy + twz, 1.0 - (txx + tzz), tyz - twx},
+             {txz - twy, tyz + twx, 1.0 - (txx + tyy)}}};
+  }
   static vec3 place_in(const vec3& centre, const frame& r, const offset& x) noexcept {
     return centre + r * x;
   }
@@ -112,13 +138,18 @@ struct clump_traits<shape::clump> {
   /// through Eigen's expressions GCC 12 paired the components in vector registers assembled on
   /// the stack, whose loads then waited on the stores of their halves (the tri-sphere clumps'
   /// advance took 15 % longer; docs/benchmarks.md).
-  static vec3 velocity_in(const frame& r, const vec3& l, const inverse_inertia& inv) noexcept {
-    const double b0 = inv.x() * ((r(0, 0) * l.x() + r(1, 0) * l.y()) + r(2, 0) * l.z());
-    const double b1 = inv.y() * ((r(0, 1) * l.x() + r(1, 1) * l.y()) + r(2, 1) * l.z());
-    const double b2 = inv.z() * ((r(0, 2) * l.x() + r(1, 2) * l.y()) + r(2, 2) * l.z());
-    return {(r(0, 0) * b0 + r(0, 1) * b1) + r(0, 2) * b2,
-            (r(1, 0) * b0 + r(1, 1) * b1) + r(1, 2) * b2,
-            (r(2, 0) * b0 + r(2, 1) * b1) + r(2, 2) * b2};
+  /// Over doubles (Frame mat3, Vector vec3) or lanes (rotation_of and lane vectors).
+  template <class Frame, class Vector>
+  static Vector velocity_in(const Frame& r, const Vector& l, const Vector& inv) noexcept {
+    // Aggregate locals not const: core/lanes.hpp, "Locals that are not const".
+    auto b0 = inv.x() * ((r(0, 0) * l.x() + r(1, 0) * l.y()) + r(2, 0) * l.z());
+    auto b1 = inv.y() * ((r(0, 1) * l.x() + r(1, 1) * l.y()) + r(2, 1) * l.z());
+    auto b2 = inv.z() * ((r(0, 2) * l.x() + r(1, 2) * l.y()) + r(2, 2) * l.z());
+    Vector w;
+    w.x() = (r(0, 0) * b0 + r(0, 1) * b1) + r(0, 2) * b2;
+    w.y() = (r(1, 0) * b0 + r(1, 1) * b1) + r(1, 2) * b2;
+    w.z() = (r(2, 0) * b0 + r(2, 1) * b1) + r(2, 2) * b2;
+    return w;
   }
   static vec3 momentum(const orientation& q, const vec3& w, const inverse_inertia& inv) noexcept {
     return q * (q.conjugate() * w).cwiseQuotient(inv);

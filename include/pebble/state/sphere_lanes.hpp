@@ -2,10 +2,10 @@
 // The sphere body passes in lanes (core/lanes.hpp): sphere_bodies::advance and kick_correction
 // on `width` bodies at a time, for bundles with vector_contacts (config.hpp).
 //
-// The bodies stay stored as arrays of 3-vectors: `width` consecutive vectors are 3 x width
-// consecutive doubles, read as three batches. Every update is component-wise and the same for
-// x, y and z, so the batches need no transposition; a per-body scalar (1/m, 1/I) is spread over
-// the three batches by a fixed permutation, and gravity's components lie in a fixed pattern.
+// The bodies stay stored as arrays of 3-vectors, read as packed batches (state/packed_lanes.hpp).
+// Every update is component-wise and the same for x, y and z, so the batches need no
+// transposition; a per-body scalar (1/m, 1/I) is spread over them, and gravity's components lie
+// in a fixed pattern.
 // Each component receives the scalar pass's operations in the scalar pass's order, so the two
 // agree to the bit where the lanes compute as the scalar code does (no fused multiply-adds that
 // one has and the other lacks). The squared displacement from the reference positions is
@@ -15,6 +15,7 @@
 #include <pebble/core/index_range.hpp>
 #include <pebble/core/lanes.hpp>
 #include <pebble/core/vec3.hpp>
+#include <pebble/state/packed_lanes.hpp>
 #include <pebble/state/sphere_bodies.hpp>
 
 #include <algorithm>
@@ -26,80 +27,6 @@
 namespace pebble::state {
 
 #if PEBBLE_HAS_LANES
-namespace sphere_lanes {
-
-using batch = lane::batch;
-inline constexpr std::size_t width = batch::size;
-static_assert(sizeof(vec3) == 3 * sizeof(double), "vec3 arrays must be packed triples");
-
-/// Lane l of the k-th batch of `width` packed vectors holds a component of vector
-/// (k width + l) / 3.
-template <std::size_t K>
-struct owner_of_lane {
-  static constexpr std::uint64_t get(std::size_t l, std::size_t n) { return (K * n + l) / 3; }
-};
-template <std::size_t K>
-inline batch spread(const batch& per_body) noexcept {
-  return xsimd::swizzle(
-      per_body, xsimd::make_batch_constant<xsimd::batch<std::uint64_t>, owner_of_lane<K>>());
-}
-
-/// The three batches of the `width` vectors from vector i on.
-struct packed {
-  batch c[3];
-
-  static packed load(const std::vector<vec3>& a, std::uint32_t i) noexcept {
-    const double* p = a[i].data();
-    return {{batch::load_unaligned(p), batch::load_unaligned(p + width),
-             batch::load_unaligned(p + 2 * width)}};
-  }
-  void store(std::vector<vec3>& a, std::uint32_t i) const noexcept {
-    double* p = a[i].data();
-    for (std::size_t k = 0; k < 3; ++k) c[k].store_unaligned(p + k * width);
-  }
-};
-
-/// Component K of the `width` packed vectors, one vector per lane: the vectors' component K
-/// lies at packed place 3 l + K, in batch (3 l + K) / width at lane (3 l + K) % width.
-template <std::size_t K, std::size_t S>
-struct taken_from {
-  static constexpr std::uint64_t get(std::size_t l, std::size_t n) {
-    return (3 * l + K) / n == S ? (3 * l + K) % n : 0;
-  }
-};
-template <std::size_t K, std::size_t S>
-struct lies_in {
-  static constexpr bool get(std::size_t l, std::size_t n) { return (3 * l + K) / n == S; }
-};
-template <std::size_t K>
-inline batch component(const packed& p) noexcept {
-  using index = xsimd::batch<std::uint64_t>;
-  const batch from_0 =
-      xsimd::swizzle(p.c[0], xsimd::make_batch_constant<index, taken_from<K, 0>>());
-  const batch from_1 =
-      xsimd::swizzle(p.c[1], xsimd::make_batch_constant<index, taken_from<K, 1>>());
-  const batch from_2 =
-      xsimd::swizzle(p.c[2], xsimd::make_batch_constant<index, taken_from<K, 2>>());
-  return xsimd::select(
-      xsimd::make_batch_bool_constant<batch, lies_in<K, 0>>(), from_0,
-      xsimd::select(xsimd::make_batch_bool_constant<batch, lies_in<K, 1>>(), from_1, from_2));
-}
-
-/// A per-body scalar spread over the three batches of its bodies' vectors.
-inline packed spread_scalars(const std::vector<double>& a, std::uint32_t i) noexcept {
-  const batch per_body = batch::load_unaligned(&a[i]);
-  return {{spread<0>(per_body), spread<1>(per_body), spread<2>(per_body)}};
-}
-
-/// A vector's components in the pattern of the packed batches.
-inline packed repeated(const vec3& v) noexcept {
-  alignas(64) double pattern[3 * width];
-  for (std::size_t k = 0; k < 3 * width; ++k) pattern[k] = v[static_cast<Eigen::Index>(k % 3)];
-  return {{batch::load_aligned(pattern), batch::load_aligned(pattern + width),
-           batch::load_aligned(pattern + 2 * width)}};
-}
-
-}  // namespace sphere_lanes
 
 /// sphere_bodies::advance over r, `width` bodies at a time.
 template <bool Keep>
@@ -108,7 +35,7 @@ typename sphere_bodies<Keep>::advance_report advance_in_lanes(sphere_bodies<Keep
                                                               double after, const vec3& gravity,
                                                               const std::vector<vec3>& reference,
                                                               index_range r) noexcept {
-  using namespace sphere_lanes;
+  using namespace packed_lanes;
   packed g = repeated(gravity);
   const double spin_time = before + after;
   batch largest(0.0), checksum(0.0);
@@ -174,7 +101,7 @@ typename sphere_bodies<Keep>::advance_report advance_in_lanes(sphere_bodies<Keep
 template <bool Keep>
 void kick_correction_in_lanes(sphere_bodies<Keep>& bodies, double h,
                               index_range r) noexcept requires Keep {
-  using namespace sphere_lanes;
+  using namespace packed_lanes;
   std::uint32_t i = r.first;
   for (; i + width <= r.last; i += width) {
     const packed inverse_mass = spread_scalars(bodies.inverse_mass, i);
@@ -194,30 +121,5 @@ void kick_correction_in_lanes(sphere_bodies<Keep>& bodies, double h,
   if (i < r.last) bodies.kick_correction(h, {i, r.last});
 }
 #endif
-
-/// The body passes an integrator's moves call: in lanes for spheres when asked for and
-/// available, else the bodies' own.
-template <bool Lanes, class Bodies>
-auto advance_bodies(Bodies& bodies, double before, double drift_time, double after,
-                    const vec3& gravity, const std::vector<vec3>& reference,
-                    index_range r) noexcept {
-#if PEBBLE_HAS_LANES
-  if constexpr (Lanes && requires {
-                  advance_in_lanes(bodies, before, drift_time, after, gravity, reference, r);
-                })
-    return advance_in_lanes(bodies, before, drift_time, after, gravity, reference, r);
-  else
-#endif
-    return bodies.advance(before, drift_time, after, gravity, reference, r);
-}
-template <bool Lanes, class Bodies>
-void correct_kick(Bodies& bodies, double h, index_range r) noexcept {
-#if PEBBLE_HAS_LANES
-  if constexpr (Lanes && requires { kick_correction_in_lanes(bodies, h, r); })
-    kick_correction_in_lanes(bodies, h, r);
-  else
-#endif
-    bodies.kick_correction(h, r);
-}
 
 }  // namespace pebble::state
