@@ -29,8 +29,10 @@ void count(const char* label, Sim&& sim) {
     bound[b] = std::max(bound[b], (x[e] - bodies.position[b]).norm() + r[e]);
   }
   neighbor::verlet_list<rolling::no_history> list;
-  list.build(x, r, sim.skin(),
-             [&](std::uint32_t i) { return bodies.first_element(bodies.body_of(i) + 1); });
+  list.build(x, r, sim.skin(), [&](std::uint32_t i) {
+    const std::uint32_t b = bodies.body_of(i);
+    return index_range{bodies.first_element(b), bodies.first_element(b + 1)};
+  });
   std::size_t touching = 0, bounds_apart = 0;
   std::set<std::pair<std::uint32_t, std::uint32_t>> body_pairs;
   for (std::uint32_t i = 0; i < list.rows(); ++i)

@@ -68,7 +68,7 @@ TEST_CASE("the Verlet list holds exactly the pairs within the skin (size ratios 
       random_packing(2000, ratio, seed, x, r);
       neighbor::verlet_list<counted_history> list;
       const double skin = 0.0005;
-      list.build(x, r, skin, [](std::uint32_t i) { return i + 1; });
+      list.build(x, r, skin, [](std::uint32_t i) { return index_range{i, i + 1}; });
       const pair_set expected = brute_force(x, r, skin);
       REQUIRE(expected.size() > 1000);
       CHECK(listed(list) == expected);
@@ -79,6 +79,45 @@ TEST_CASE("the Verlet list holds exactly the pairs within the skin (size ratios 
   }
 }
 
+TEST_CASE("elements of one body are never paired, every other pair within the skin is") {
+  // Bodies of one to four consecutive elements, as clumps number them, packed densely enough
+  // that most of a body's elements overlap each other.
+  std::vector<vec3> x;
+  std::vector<double> r;
+  random_packing(2400, 2, 4, x, r);
+  std::vector<std::uint32_t> first_of_body{0};
+  std::mt19937 rng(8);
+  while (first_of_body.back() < x.size())
+    first_of_body.push_back(
+        std::min<std::uint32_t>(first_of_body.back() + 1 + static_cast<std::uint32_t>(rng() % 4),
+                                static_cast<std::uint32_t>(x.size())));
+  std::vector<index_range> body(x.size());
+  for (std::size_t b = 0; b + 1 < first_of_body.size(); ++b)
+    for (std::uint32_t e = first_of_body[b]; e < first_of_body[b + 1]; ++e)
+      body[e] = {first_of_body[b], first_of_body[b + 1]};
+  for (std::uint32_t b = 0; b + 1 < first_of_body.size(); ++b)  // a body's elements close up
+    for (std::uint32_t e = first_of_body[b] + 1; e < first_of_body[b + 1]; ++e)
+      x[e] = x[first_of_body[b]] + vec3(0.004 * (e - first_of_body[b]), 0, 0);
+  const double skin = 0.0005;
+  neighbor::verlet_list<counted_history> list;
+  list.build(
+      x, r, skin, [&](std::uint32_t i) { return body[i]; }, 3,
+      [](auto& task) {
+        for (unsigned p = 3; p-- > 0;) task(p);
+      });
+  pair_set expected;
+  std::size_t within_bodies = 0;
+  for (const auto& [i, j] : brute_force(x, r, skin)) {
+    if (body[i].first == body[j].first)
+      ++within_bodies;
+    else
+      expected.emplace(i, j);
+  }
+  REQUIRE(within_bodies > 1000);  // the search met many pairs it must leave out
+  REQUIRE(expected.size() > 1000);
+  CHECK(listed(list) == expected);
+}
+
 TEST_CASE("an outlying particle does not break the search (the grid coarsens instead)") {
   std::vector<vec3> x;
   std::vector<double> r;
@@ -86,7 +125,7 @@ TEST_CASE("an outlying particle does not break the search (the grid coarsens ins
   x.emplace_back(1e4, -3e3, 7e2);  // far away: the bounding box becomes huge
   r.push_back(0.005);
   neighbor::verlet_list<counted_history> list;
-  list.build(x, r, 0.001, [](std::uint32_t i) { return i + 1; });
+  list.build(x, r, 0.001, [](std::uint32_t i) { return index_range{i, i + 1}; });
   CHECK(listed(list) == brute_force(x, r, 0.001));
 }
 
@@ -111,7 +150,7 @@ struct tagged_packing {
       for (std::uint32_t s = list.row_begin(i); s < list.row_end(i); ++s)
         list.history(s).value = tag(i, list.neighbor(s));
   }
-  static std::uint32_t any_pair(std::uint32_t i) { return i + 1; }
+  static index_range any_pair(std::uint32_t i) { return {i, i + 1}; }
 };
 
 }  // namespace
@@ -216,7 +255,7 @@ TEST_CASE("a list built in pieces, in any order, equals one built whole") {
   std::vector<double> r;
   random_packing(1500, 5, 6, x, r);
   const double skin = 0.0008;
-  const auto any = [](std::uint32_t i) { return i + 1; };
+  const auto any = [](std::uint32_t i) { return index_range{i, i + 1}; };
   const auto backwards = [](unsigned parts) {
     return [parts](auto& task) {
       for (unsigned p = parts; p-- > 0;) task(p);

@@ -62,24 +62,32 @@ class cell_grid {
     }
     for (std::size_t c = 0; c < cells; ++c) cell_begin_[c + 1] += cell_begin_[c];
     sorted_.resize(n);
+    slot_.resize(n);
     fill_.assign(cell_begin_.begin(), cell_begin_.end() - 1);
-    for (std::size_t i = 0; i < n; ++i)
-      sorted_[fill_[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
+    for (std::size_t i = 0; i < n; ++i) {
+      slot_[i] = fill_[cell_of_[i]]++;
+      sorted_[slot_[i]] = static_cast<std::uint32_t>(i);
+    }
   }
 
-  /// Calls f(first, last) for the ranges [first, last) of cell_order() that together hold the
-  /// points of the cell of p and of its 26 neighbours: one range per row of three cells along
-  /// the fastest axis, whose points are contiguous. p must lie in the box of the last build (in
-  /// practice: one of the points it binned).
+  /// Calls f(first, last) for the ranges of cell_order() that hold the half of the
+  /// neighbourhood of point i (at p, as binned) ahead of it: the points after it in its own
+  /// cell and those of the next cell along the fastest axis, then the rows of three cells one
+  /// step ahead along the middle axis, and the three rows one step ahead along the slowest.
+  /// Of two points in neighbouring cells (or in one), exactly one has the other in its half:
+  /// a search over these ranges finds each pair once, with half the candidates of the 27
+  /// cells around each point.
   template <class F>
-  void for_each_range_near(const vec3& p, F&& f) const {
+  void for_each_range_ahead(std::uint32_t i, const vec3& p, F&& f) const {
     const std::array<int, 3> c = coordinates(p);  // by rank: c[0] on the fastest axis
-    const int s0 = std::max(c[2] - 1, 0), s1 = std::min(c[2] + 1, dims_[2] - 1);
-    const int m0 = std::max(c[1] - 1, 0), m1 = std::min(c[1] + 1, dims_[1] - 1);
     const int f0 = std::max(c[0] - 1, 0), f1 = std::min(c[0] + 1, dims_[0] - 1);
-    for (int s = s0; s <= s1; ++s)
-      for (int m = m0; m <= m1; ++m)
+    f(slot_[i] + 1, cell_begin_[linear({f1, c[1], c[2]}) + 1]);
+    const auto row = [&](int m, int s) {
+      if (m >= 0 && m < dims_[1] && s < dims_[2])
         f(cell_begin_[linear({f0, m, s})], cell_begin_[linear({f1, m, s}) + 1]);
+    };
+    row(c[1] + 1, c[2]);
+    for (int m = c[1] - 1; m <= c[1] + 1; ++m) row(m, c[2] + 1);
   }
 
   /// The point indices in cell order (within a cell, ascending).
@@ -104,6 +112,7 @@ class cell_grid {
   std::array<int, 3> rank_{0, 1, 2};
   std::array<int, 3> dims_{1, 1, 1};  ///< cells along each rank's axis
   std::vector<std::uint32_t> cell_begin_, cell_of_, sorted_, fill_;
+  std::vector<std::uint32_t> slot_;  ///< where each point lies in sorted_
 };
 
 }  // namespace pebble::neighbor

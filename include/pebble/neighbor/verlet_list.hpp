@@ -19,21 +19,21 @@ template <class History>
 class verlet_list {
  public:
   /// Rebuilds the list for elements at `positions` with `radii`: a pair (i, j) is a candidate
-  /// when j >= first_partner(i) and its surface gap is below `skin`. first_partner(i) > i is the
-  /// first element that may touch i: the elements of one body are numbered consecutively, so it
-  /// is the first element after i's body (i + 1 for spheres). Histories of pairs in both the old
-  /// and new lists are kept.
-  template <class FirstPartner>
+  /// when its surface gap is below `skin` and j lies outside body_of(i), the elements that
+  /// never pair with i: the elements of one body are numbered consecutively, so it is one
+  /// range holding i ({i, i + 1} for spheres). Histories of pairs in both the old and new lists
+  /// are kept.
+  template <class BodyOf>
   void build(const std::vector<vec3>& positions, const std::vector<double>& radii, double skin,
-             FirstPartner&& first_partner) {
-    build(positions, radii, skin, first_partner, 1, [](auto& task) { task(0u); });
+             BodyOf&& body_of) {
+    build(positions, radii, skin, body_of, 1, [](auto& task) { task(0u); });
   }
 
-  /// The same, with the rows found in `parts` consecutive pieces: run(task) must call task(p)
-  /// once for every p in [0, parts), in any order or concurrently.
-  template <class FirstPartner, class Run>
+  /// The same, with the pairs found in `parts` consecutive pieces of the elements: run(task)
+  /// must call task(p) once for every p in [0, parts), in any order or concurrently.
+  template <class BodyOf, class Run>
   void build(const std::vector<vec3>& positions, const std::vector<double>& radii, double skin,
-             FirstPartner&& first_partner, unsigned parts, Run&& run) {
+             BodyOf&& body_of, unsigned parts, Run&& run) {
     const auto n = static_cast<std::uint32_t>(positions.size());
     double largest = 0;
     for (double r : radii) largest = std::max(largest, r);
@@ -42,53 +42,57 @@ class verlet_list {
     old_begin_.swap(row_begin_);
     old_neighbor_.swap(neighbor_);
     old_history_.swap(history_);
-    row_begin_.assign(n + 1, 0);
     found_.resize(parts);
-    // First each piece finds its rows (their lengths go to row_begin_[i + 1]), then the lengths
-    // become offsets, then each piece moves its rows into place and carries their histories.
+    // First each piece finds the pairs of its elements with the half of their neighbourhood
+    // ahead of them (cell_grid::for_each_range_ahead: each pair once), each as (smaller,
+    // larger); then the pairs are counted into rows and placed; then each piece sorts its rows
+    // and carries their histories.
     auto find = [&](unsigned part) {
-      const index_range rows = share_of(n, parts, part);
-      std::vector<std::uint32_t>& found = found_[part];
+      const index_range elements = share_of(n, parts, part);
+      std::vector<std::uint64_t>& found = found_[part];
       const std::uint32_t* order = grid_.cell_order().data();
       std::size_t used = 0;
-      for (std::uint32_t i = rows.first; i < rows.last; ++i) {
-        const std::size_t row_start = used;
+      for (std::uint32_t i = elements.first; i < elements.last; ++i) {
         const vec3 xi = positions[i];
         const double ri = radii[i];
-        const std::uint32_t partner = first_partner(i);
-        grid_.for_each_range_near(xi, [&](std::uint32_t first, std::uint32_t last) {
+        const index_range own = body_of(i);
+        const std::uint32_t own_size = own.last - own.first;
+        grid_.for_each_range_ahead(i, xi, [&](std::uint32_t first, std::uint32_t last) {
           if (found.size() < used + (last - first))
             found.resize(std::max(2 * found.size(), used + (last - first)));
-          // Every candidate is written and kept by advancing `used` or not: about half of
-          // them come before the partners of i and most of the rest fail the distance, in no
-          // pattern a branch predictor learns.
-          std::uint32_t* out = found.data();
+          // Every candidate is written and kept by advancing `used` or not: most fail the
+          // distance, in no pattern a branch predictor learns. j - own.first wraps around
+          // below the body, so one comparison tests both of its ends.
+          std::uint64_t* out = found.data();
           for (std::uint32_t k = first; k < last; ++k) {
             const std::uint32_t j = order[k];
             const double reach = ri + radii[j] + skin;
-            out[used] = j;
-            used += static_cast<std::size_t>(
-                (j >= partner) & ((positions[j] - xi).squaredNorm() < reach * reach));
+            out[used] = std::uint64_t{std::min(i, j)} << 32 | std::max(i, j);
+            used += static_cast<std::size_t>((j - own.first >= own_size) &
+                                             ((positions[j] - xi).squaredNorm() < reach * reach));
           }
         });
-        std::sort(found.begin() + static_cast<std::ptrdiff_t>(row_start),
-                  found.begin() + static_cast<std::ptrdiff_t>(used));
-        row_begin_[i + 1] = static_cast<std::uint32_t>(used - row_start);
       }
       found.resize(used);
     };
     run(find);
+    row_begin_.assign(n + 1, 0);
+    for (const std::vector<std::uint64_t>& found : found_)
+      for (std::uint64_t pair : found) ++row_begin_[(pair >> 32) + 1];
     for (std::uint32_t i = 0; i < n; ++i) row_begin_[i + 1] += row_begin_[i];
     neighbor_.resize(row_begin_[n]);
     history_.resize(row_begin_[n]);
+    fill_.assign(row_begin_.begin(), row_begin_.end() - 1);
+    for (const std::vector<std::uint64_t>& found : found_)
+      for (std::uint64_t pair : found)
+        neighbor_[fill_[pair >> 32]++] = static_cast<std::uint32_t>(pair);
     const std::uint32_t old_rows =
         old_begin_.empty() ? 0 : static_cast<std::uint32_t>(old_begin_.size() - 1);
     auto place = [&](unsigned part) {
       const index_range rows = share_of(n, parts, part);
-      std::copy(found_[part].begin(), found_[part].end(),
-                neighbor_.begin() + row_begin_[rows.first]);
       for (std::uint32_t i = rows.first; i < rows.last; ++i) {
         const std::uint32_t nb = row_begin_[i], ne = row_begin_[i + 1];
+        std::sort(neighbor_.begin() + nb, neighbor_.begin() + ne);
         std::uint32_t ob = 0, oe = 0;
         if (i < old_rows) {
           ob = old_begin_[i];
@@ -179,9 +183,10 @@ class verlet_list {
 
  private:
   cell_grid grid_;
-  std::vector<std::uint32_t> row_begin_, neighbor_, old_begin_, old_neighbor_;
+  std::vector<std::uint32_t> row_begin_, neighbor_, old_begin_, old_neighbor_, fill_;
   std::vector<History> history_, old_history_;
-  std::vector<std::vector<std::uint32_t>> found_;  // the rows each piece found, before placing
+  /// The pairs each piece found, (smaller << 32 | larger), before they are placed in rows.
+  std::vector<std::vector<std::uint64_t>> found_;
 };
 
 }  // namespace pebble::neighbor

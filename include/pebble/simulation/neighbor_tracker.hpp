@@ -124,7 +124,10 @@ class neighbor_tracker {
     const unsigned threads = team.threads();
     pairs_.build(
         x, r, skin_,
-        [&](std::uint32_t i) { return bodies.first_element(bodies.body_of(i) + 1); },
+        [&](std::uint32_t i) {
+          const std::uint32_t b = bodies.body_of(i);
+          return index_range{bodies.first_element(b), bodies.first_element(b + 1)};
+        },
         threads, [&](auto& task) { team.in_parallel(task); });
     reference_.resize(x.size());
     auto walls_and_references = [&](unsigned t) {
