@@ -10,8 +10,9 @@
 // velocities (at the half step for the drift, at the full step) are computed by the traits'
 // own templates (state/clump_traits.hpp). The elements are then placed body by body from the
 // frame the lanes computed, by the scalar pass's place_elements: a body's elements differ in
-// number and offset from one clump type to the next, and written out per element the lanes
-// would spend more on moving the offsets in and out than the arithmetic costs.
+// number and offset from one clump type to the next, and in lanes the elements' offsets,
+// positions and reference positions would have to be moved in and out of lanes by about as
+// many operations, counted by hand, as the placement's arithmetic takes (not built).
 //
 // Every value receives the scalar pass's operations in its order, so in a build without fused
 // multiply-adds the two agree to the bit (tests/laws/lanes.cpp). The finiteness checksum is
