@@ -5,10 +5,10 @@
 // the lanes meet contacts of different pair constants, run both ways. The lanes compute the scalar
 // operations, so in a build without fused multiply-adds (the portable default) the two runs must
 // agree to the bit over the whole pour. A build with them may contract the two paths'
-// expressions differently (the spheres' body passes in lanes among them); the pour then
-// amplifies that round-off, the clumps' turning most (measured with -march=native, worst
-// bundle: 2e-12 m after 2000 steps, 7e-9 m after 4000, millimetres by the end), so there the
-// first 2000 steps are compared, to 1e-10 m.
+// expressions differently (the body passes in lanes among them); the pour then amplifies that
+// round-off, the clumps' turning most (measured with -march=native -O3, worst bundle: 9e-12 m
+// after 2000 steps; an earlier revision reached 7e-9 m after 4000 and millimetres by the end),
+// so there the first 2000 steps are compared, to 1e-10 m.
 #ifdef PEBBLE_TEST_SHAPE
 #include <pebble/clumps.hpp>
 #endif
