@@ -65,10 +65,10 @@ struct clump_traits<shape::axisymmetric_clump> {
   static vec3 place_in(const vec3& centre, const frame& axis, offset z) noexcept {
     return centre + z * axis;
   }
-  /// w = I^-1 L (integrate/rotation/inertia.hpp), over doubles or lanes (state/clump_lanes.hpp).
+  /// w = I^-1 L, over doubles or lanes (state/clump_lanes.hpp).
   template <class Vector, class Inverse>
   static Vector velocity_in(const Vector& axis, const Vector& l, const Inverse& inv) noexcept {
-    return inv.transverse * l + (inv.axial - inv.transverse) * l.dot(axis) * axis;
+    return rotation::angular_velocity(axis, l, inv);
   }
   /// L = I w.
   static vec3 momentum(const orientation& axis, const vec3& w,

@@ -17,8 +17,10 @@ struct axial_inverse_inertia {
   double transverse = 0;
 };
 
-inline vec3 angular_velocity(const vec3& axis, const vec3& momentum,
-                             const axial_inverse_inertia& inv) noexcept {
+/// Over doubles (vec3, axial_inverse_inertia) or lanes (lane vectors, and both moments in lanes:
+/// state/clump_lanes.hpp).
+template <class Vector, class Inverse>
+Vector angular_velocity(const Vector& axis, const Vector& momentum, const Inverse& inv) noexcept {
   return inv.transverse * momentum + (inv.axial - inv.transverse) * momentum.dot(axis) * axis;
 }
 
