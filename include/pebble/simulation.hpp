@@ -169,19 +169,8 @@ class simulation {
     const std::string where = detail::concat("add_wall: ", Kind::name, " #", set.walls.size());
     wall.prepare(where);
     checks_.new_wall(where, mat, materials_, pairs_);
-    const auto& ex = bodies_.element_positions();
-    const auto& er = bodies_.element_radii();
-    for (std::uint32_t e = 0; e < ex.size(); ++e)
-      detail::scene_checks::within_overlap_limit(
-          detail::concat("add_wall: particle #", numbering_.particle_at(bodies_.body_of(e))), ex[e],
-          er[e], wall, set.walls.size(), overlap_limit());
-    set.walls.push_back(wall);
-    set.material.push_back(mat.index);
-    set.load.emplace_back();
-    set.candidates.emplace_back();
-    set.enabled.push_back(1);
-    set.drive.emplace_back();
-    set.removed.push_back(0);
+    require_clear_of("add_wall: ", wall, set.walls.size());
+    set.add(std::move(wall), mat.index);
     checks_.wall_uses(mat);
     scene_changed();
     return {static_cast<std::uint32_t>(set.walls.size() - 1)};
@@ -504,17 +493,11 @@ class simulation {
     const std::uint32_t w = checked(id, "set_wall_enabled");
     if (static_cast<bool>(set.enabled[w]) == on) return;
     if (on) {
-      const auto& ex = bodies_.element_positions();
-      const auto& er = bodies_.element_radii();
-      for (std::uint32_t e = 0; e < ex.size(); ++e)
-        detail::scene_checks::within_overlap_limit(
-            detail::concat(where, ": particle #", numbering_.particle_at(bodies_.body_of(e))),
-            ex[e], er[e], set.walls[w], w, overlap_limit());
+      require_clear_of(where + ": ", set.walls[w], w);
+      set.enabled[w] = 1;
     } else {
-      set.candidates[w].clear();
-      set.load[w] = {};
+      set.disable(w);
     }
-    set.enabled[w] = on ? 1 : 0;
     scene_changed();
   }
   template <class Kind>
@@ -551,8 +534,7 @@ class simulation {
   /// turning base's drive torque is minus its component along the axis).
   template <class Kind>
   vec3 wall_torque(wall_id<Kind> id, const vec3& about) const {
-    const detail::wall_load& l = walls_.template get<Kind>().load[checked(id, "wall_torque")];
-    return l.torque - about.cross(l.force);
+    return walls_.template get<Kind>().torque_about(checked(id, "wall_torque"), about);
   }
 
   /// The work of each load mechanism since the ledger started (the first step after the scene
@@ -696,19 +678,23 @@ class simulation {
   /// one.
   template <class Kind>
   std::uint32_t checked(wall_id<Kind> id, std::string_view where) const {
-    const auto& set = walls_.template get<Kind>();
-    if (id.index >= set.walls.size())
-      throw invalid_parameter(detail::concat(where, ": ", Kind::name, " #", id.index,
-                                             " is outside the allowed range [0, ", set.walls.size(),
-                                             ")"));
-    if (set.removed[id.index])
-      throw invalid_parameter(
-          detail::concat(where, ": ", Kind::name, " #", id.index, " has been removed"));
-    return id.index;
+    return walls_.template get<Kind>().checked(id.index, where);
   }
   template <class Kind>
   detail::wall_drive& drive_of(wall_id<Kind> id, std::string_view where) {
     return walls_.template get<Kind>().drive[checked(id, where)];
+  }
+
+  /// Refuses wall #w of its kind (naming `prefix` and the particle) when an element overlaps it
+  /// by more than the overlap limit.
+  template <class Kind>
+  void require_clear_of(const std::string& prefix, const Kind& wall, std::size_t w) const {
+    const auto& ex = bodies_.element_positions();
+    const auto& er = bodies_.element_radii();
+    for (std::uint32_t e = 0; e < ex.size(); ++e)
+      detail::scene_checks::within_overlap_limit(
+          detail::concat(prefix, "particle #", numbering_.particle_at(bodies_.body_of(e))), ex[e],
+          er[e], wall, w, overlap_limit());
   }
 
   void require_bodies(const char* what) const {

@@ -2,6 +2,7 @@
 // Storage for the wall kinds a configuration lists, one set per kind. An empty list is an empty
 // tuple: no bytes and, because every loop is a fold over the kinds, no code.
 #include <pebble/config.hpp>
+#include <pebble/core/error.hpp>
 #include <pebble/core/vec3.hpp>
 #include <pebble/detail/wall_drive.hpp>
 #include <pebble/detail/wall_load.hpp>
@@ -13,8 +14,10 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <tuple>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace pebble {
@@ -67,6 +70,42 @@ struct wall_set {
     a.require(material.size() == count && load.size() == count && candidates.size() == count &&
                   drive.size() == count && removed.size() == count && enabled.size() == count,
               "a wall kind's arrays differ in length");
+  }
+
+  /// Appends a wall made of material `mat`, enabled, standing still, with no contacts.
+  void add(Kind wall, std::uint32_t mat) {
+    walls.push_back(std::move(wall));
+    material.push_back(mat);
+    load.emplace_back();
+    candidates.emplace_back();
+    enabled.push_back(1);
+    drive.emplace_back();
+    removed.push_back(0);
+  }
+
+  /// Wall index `index`, refused (naming the function `where`) when it names no wall or a
+  /// removed one.
+  std::uint32_t checked(std::uint32_t index, std::string_view where) const {
+    if (index >= walls.size())
+      throw invalid_parameter(pebble::detail::concat(where, ": ", Kind::name, " #", index,
+                                                     " is outside the allowed range [0, ",
+                                                     walls.size(), ")"));
+    if (removed[index])
+      throw invalid_parameter(
+          pebble::detail::concat(where, ": ", Kind::name, " #", index, " has been removed"));
+    return index;
+  }
+
+  /// Wall w touches nothing from now on: its contacts, their histories and its load go.
+  void disable(std::size_t w) noexcept {
+    candidates[w].clear();
+    load[w] = {};
+    enabled[w] = 0;
+  }
+
+  /// Torque of the elements' contact forces on wall w about `about` in the last evaluation.
+  vec3 torque_about(std::size_t w, const vec3& about) const noexcept {
+    return load[w].torque - about.cross(load[w].force);
   }
 
   /// The velocity of wall w's surface at x: the whole wall's motion and the kind's own.
