@@ -121,7 +121,7 @@ void run(const std::vector<body_start>& bodies, Add&& add, long steps, unsigned 
   for (long done = 0; done < steps;) {
     const long chunk = std::min<long>(2000, steps - done);
     const auto start = std::chrono::steady_clock::now();
-    for (long k = 0; k < chunk; ++k) sim.step();
+    sim.step(static_cast<std::uint64_t>(chunk));
     seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     done += chunk;
     const observables o = observe(sim);
@@ -136,6 +136,8 @@ void run(const std::vector<body_start>& bodies, Add&& add, long steps, unsigned 
       "mean body height %.5f m\n",
       label, threads, seconds, steps, body_steps / seconds,
       body_steps * static_cast<double>(elements_per_body) / seconds, mean_height);
+  // LAMMPS's log reports its "Neighbor list builds" likewise.
+  std::printf("# %llu list builds\n", static_cast<unsigned long long>(sim.list_builds()));
 }
 
 }  // namespace

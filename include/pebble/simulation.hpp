@@ -18,6 +18,7 @@
 #include <pebble/detail/particle_numbering.hpp>
 #include <pebble/detail/wall_store.hpp>
 #include <pebble/observe/energy_ledger.hpp>
+#include <pebble/observe/scheduled.hpp>
 #include <pebble/simulation/contact_pass.hpp>
 #include <pebble/simulation/estimates.hpp>
 #include <pebble/simulation/failure_reports.hpp>
@@ -279,33 +280,39 @@ class simulation {
   // ---- running ---------------------------------------------------------------------------
 
   /// Advances one time step.
-  void step() {
-    prepare();
-    auto evaluate = [this](double history_step) {
-      refresh_neighbors();
-      evaluate_loads<true>({dt_, history_step}, spill_gathering::with_next_body_pass);
-    };
-    detail::system<keeps_previous_loads, bodies_type, wall_store, neighbor_tracker_type,
-                   work_split_type, ledger_type, decltype(evaluate), vector_contacts>
-        moves{bodies_, walls_, neighbors_, work_, ledger_, gravity_, evaluate};
-    integrator::step(moves, dt_);
-    gather_pending_spills();
-    time_ += dt_;
-    ++steps_;
+  void step() { step(1); }
+
+  /// Advances `count` time steps: the same as count calls of step(), to the bit, and faster
+  /// where the integrator corrects its last kick after each evaluation (velocity Verlet): each
+  /// correction is taken in one pass with the next step's first kick and drift, instead of a
+  /// pass of its own (simulation/system.hpp). The velocities are those of step() again when it
+  /// returns, or when it throws.
+  void step(std::uint64_t count) {
+    steps_while(count, [] { return true; });
   }
 
   /// Advances by `duration` (rounded to whole steps), calling each observer with the simulation
   /// before the first step and after every step; see pebble::every. An observer that takes the
   /// simulation by non-const reference may change the scene (open a gate, remove or insert
-  /// particles, start a motion); the change takes effect from the next step.
+  /// particles, start a motion); the change takes effect from the next step. When every
+  /// observer says when it is next due (pebble::every and pebble::at do: a member due(sim)
+  /// that reads only the time and the step count), the steps between their calls are taken as
+  /// step(n) takes them, and observers not due are not called.
   template <class... Observers>
   void run(double duration, Observers&&... observers) {
     prepare();
     const std::uint64_t count = steps_in("run: duration", duration);
     (notify(observers), ...);
-    for (std::uint64_t k = 0; k < count; ++k) {
-      step();
-      (notify(observers), ...);
+    if constexpr ((scheduled_observer<Observers, simulation> && ...)) {
+      for (std::uint64_t k = 0; k < count;) {
+        k += steps_while(count - k, [&] { return !(std::as_const(observers).due(*this) || ...); });
+        ((observers.due(std::as_const(*this)) ? notify(observers) : void()), ...);
+      }
+    } else {
+      for (std::uint64_t k = 0; k < count; ++k) {
+        step();
+        (notify(observers), ...);
+      }
     }
   }
 
@@ -814,6 +821,31 @@ class simulation {
       throw invalid_parameter(detail::concat(what, " = ", duration, " s is ", steps, " steps of ",
                                              dt_, " s; allowed range [0, ", most, "] steps"));
     return static_cast<std::uint64_t>(steps);
+  }
+
+  /// Takes up to `most` steps, while more() holds after each: the kick correction each step
+  /// ends with is left to the next step's advance (simulation/system.hpp) and taken at the end.
+  /// Returns the steps taken.
+  template <class More>
+  std::uint64_t steps_while(std::uint64_t most, More&& more) {
+    if (most == 0) return 0;
+    prepare();
+    auto evaluate = [this](double history_step) {
+      refresh_neighbors();
+      evaluate_loads<true>({dt_, history_step}, spill_gathering::with_next_body_pass);
+    };
+    detail::system<keeps_previous_loads, bodies_type, wall_store, neighbor_tracker_type,
+                   work_split_type, ledger_type, decltype(evaluate), vector_contacts>
+        moves{bodies_, walls_, neighbors_, work_, ledger_, gravity_, evaluate, true};
+    std::uint64_t taken = 0;
+    do {
+      integrator::step(moves, dt_);
+      time_ += dt_;
+      ++steps_;
+    } while (++taken < most && more());
+    moves.settle();
+    gather_pending_spills();
+    return taken;
   }
 
   /// Calls an observer of run or run_until: with the simulation itself when it takes a

@@ -1,16 +1,64 @@
 // run_until: a sphere dropped onto a floor is stepped until it is at rest, which happens after
 // it has bounced and before the time allowed; a condition that is never met stops at the time
-// allowed; one already met takes no step.
+// allowed; one already met takes no step. step(n), which takes each step's kick correction
+// with the next step's advance, takes the steps of n calls of step() to the bit, for every
+// shape, on one and two threads, with and without the passes in lanes.
 #include <pebble/pebble.hpp>
 
 #include <doctest/doctest.h>
 
 #include <cmath>
 #include <support/bundle.hpp>
+#include <support/digest.hpp>
 #include <support/errors.hpp>
+#include <support/packed_box.hpp>
 #include <support/scenes.hpp>
 
 using namespace pebble;
+
+namespace {
+
+template <class Cfg>
+struct in_lanes : Cfg {
+  static constexpr bool vector_contacts = true;
+};
+
+/// 150 steps of the packed box (every body pushed from the first step) taken one call at a
+/// time, in one call of step(150), and as run() without observers takes them.
+template <class Cfg>
+void check_step_counts(unsigned threads) {
+  const test::glass_and_wall m;
+  auto one_by_one = test::packed_box<Cfg>(m);
+  one_by_one.threads(threads);
+  auto at_once = one_by_one, by_run = one_by_one;
+  const std::uint64_t start = test::state_digest(one_by_one);
+  for (int k = 0; k < 150; ++k) one_by_one.step();
+  at_once.step(150);
+  by_run.run(150 * by_run.time_step());
+  INFO("threads = ", threads);
+  CHECK(test::state_digest(one_by_one) != start);
+  CHECK(test::state_digest(at_once) == test::state_digest(one_by_one));
+  CHECK(test::state_digest(by_run) == test::state_digest(one_by_one));
+  // The loads the next step starts from are the same too.
+  double worst = 0;
+  for (std::uint32_t b = 0; b < one_by_one.size(); ++b)
+    worst = std::max(worst, (at_once.force({b}) - one_by_one.force({b})).norm());
+  CHECK(worst == 0);
+  at_once.step(0);  // no step
+  CHECK(at_once.steps() == 150);
+}
+
+}  // namespace
+
+TEST_CASE_TEMPLATE("step(n) takes the steps of n calls of step(), to the bit", Shape, shape::sphere,
+                   shape::axisymmetric_clump, shape::clump) {
+  for (unsigned threads : {1u, 2u}) {
+    check_step_counts<test::packed_config<Shape>>(threads);
+#if PEBBLE_HAS_LANES
+    check_step_counts<in_lanes<test::packed_config<Shape>>>(threads);
+#endif
+  }
+}
 
 TEST_CASE("run_until stops when the condition holds, or when the time allowed is up") {
   const test::glass_and_wall m;

@@ -23,6 +23,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
+#include <type_traits>
 
 #if __has_include(<xsimd/xsimd.hpp>)
 #include <xsimd/xsimd.hpp>
@@ -81,6 +83,21 @@ double each(double a, F&& f) noexcept {
 /// How many contacts a number type carries.
 template <class T>
 inline constexpr std::size_t width = 1;
+
+/// The value at p as the number type T: one double, or a batch of the doubles from p on.
+template <class T>
+T load(const double* p) noexcept {
+  return *p;
+}
+/// A condition's lanes as bits, lane k at bit k.
+inline std::uint64_t bits(bool condition) noexcept {
+  return condition;
+}
+/// The bits of the first `count` lanes of T (all of them when count exceeds its width).
+template <class T>
+std::uint64_t first_lanes(std::size_t count) noexcept {
+  return count >= width<T> ? ~std::uint64_t{0} >> (64 - width<T>) : (std::uint64_t{1} << count) - 1;
+}
 
 }  // namespace lane
 
@@ -184,6 +201,25 @@ inline bool all(const mask& condition) noexcept {
 }
 inline bool any(const mask& condition) noexcept {
   return xsimd::any(condition);
+}
+template <>
+inline batch load<batch>(const double* p) noexcept {
+  return batch::load_unaligned(p);
+}
+/// A condition register's lanes as bits. xsimd 8 (Debian 12) has no such operation: the
+/// register is an AVX-512 mask already, or a vector whose sign bits are read out.
+template <class Register>
+std::uint64_t register_bits(const Register& r) noexcept {
+  if constexpr (std::is_integral_v<Register>) return r;
+#if defined(__AVX__)
+  else if constexpr (sizeof(Register) == 32)
+    return static_cast<std::uint64_t>(_mm256_movemask_pd(r));
+#endif
+  else
+    return static_cast<std::uint64_t>(_mm_movemask_pd(r));
+}
+inline std::uint64_t bits(const mask& condition) noexcept {
+  return register_bits<mask::register_type>(condition);
 }
 template <class F>
 batch each(const batch& a, F&& f) noexcept {

@@ -4,6 +4,7 @@
 // shortest axis fastest and its longest slowest, so that consecutive ranges of the sorted
 // points are slabs across the longest axis: the cut between two such ranges is the smallest
 // cross-section of the box (see simulation::sort_interval). Buffers are reused between builds.
+#include <pebble/core/index_range.hpp>
 #include <pebble/core/vec3.hpp>
 
 #include <algorithm>
@@ -70,24 +71,46 @@ class cell_grid {
     }
   }
 
-  /// Calls f(first, last) for the ranges of cell_order() that hold the half of the
-  /// neighbourhood of point i (at p, as binned) ahead of it: the points after it in its own
-  /// cell and those of the next cell along the fastest axis, then the rows of three cells one
-  /// step ahead along the middle axis, and the three rows one step ahead along the slowest.
-  /// Of two points in neighbouring cells (or in one), exactly one has the other in its half:
-  /// a search over these ranges finds each pair once, with half the candidates of the 27
-  /// cells around each point.
+  /// The half of a cell's neighbourhood ahead of it, as ranges of cell_order(): the points of
+  /// the cell itself are [members.first, members.last); a member at position k of cell_order()
+  /// searches (k, rest_end), the rest of its cell and the next cell along the fastest axis, and
+  /// then the rows of three cells one step ahead along the middle axis and the three rows one
+  /// step ahead along the slowest. Of two points in neighbouring cells (or in one), exactly one
+  /// has the other in its half: a search over these ranges finds each pair once, with half the
+  /// candidates of the 27 cells around each point.
+  struct cell_ahead {
+    index_range members;
+    std::uint32_t rest_end;
+    std::array<index_range, 4> rows;
+    std::uint32_t row_count;
+  };
+
+  /// Calls f(cell_ahead) for every cell that holds points and whose first point lies in
+  /// `positions` (a range of cell_order()): consecutive ranges of positions share out the cells.
   template <class F>
-  void for_each_range_ahead(std::uint32_t i, const vec3& p, F&& f) const {
-    const std::array<int, 3> c = coordinates(p);  // by rank: c[0] on the fastest axis
-    const int f0 = std::max(c[0] - 1, 0), f1 = std::min(c[0] + 1, dims_[0] - 1);
-    f(slot_[i] + 1, cell_begin_[linear({f1, c[1], c[2]}) + 1]);
-    const auto row = [&](int m, int s) {
-      if (m >= 0 && m < dims_[1] && s < dims_[2])
-        f(cell_begin_[linear({f0, m, s})], cell_begin_[linear({f1, m, s}) + 1]);
-    };
-    row(c[1] + 1, c[2]);
-    for (int m = c[1] - 1; m <= c[1] + 1; ++m) row(m, c[2] + 1);
+  void for_each_cell_ahead(index_range positions, F&& f) const {
+    const std::size_t cells = cell_begin_.size() - 1;
+    // The first cell whose first point lies at or after positions.first.
+    std::size_t c = static_cast<std::size_t>(
+        std::lower_bound(cell_begin_.begin(), cell_begin_.end() - 1, positions.first) -
+        cell_begin_.begin());
+    for (; c < cells && cell_begin_[c] < positions.last; ++c) {
+      if (cell_begin_[c] == cell_begin_[c + 1]) continue;
+      const std::array<int, 3> at = {static_cast<int>(c % dims_[0]),
+                                     static_cast<int>(c / dims_[0] % dims_[1]),
+                                     static_cast<int>(c / dims_[0] / dims_[1])};
+      const int f0 = std::max(at[0] - 1, 0), f1 = std::min(at[0] + 1, dims_[0] - 1);
+      cell_ahead ahead{
+          {cell_begin_[c], cell_begin_[c + 1]}, cell_begin_[linear({f1, at[1], at[2]}) + 1], {}, 0};
+      const auto row = [&](int m, int s) {
+        if (m >= 0 && m < dims_[1] && s < dims_[2])
+          ahead.rows[ahead.row_count++] = {cell_begin_[linear({f0, m, s})],
+                                           cell_begin_[linear({f1, m, s}) + 1]};
+      };
+      row(at[1] + 1, at[2]);
+      for (int m = at[1] - 1; m <= at[1] + 1; ++m) row(m, at[2] + 1);
+      f(ahead);
+    }
   }
 
   /// The point indices in cell order (within a cell, ascending).

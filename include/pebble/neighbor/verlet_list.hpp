@@ -3,12 +3,14 @@
 // holds the candidates j > i whose surfaces are closer than the skin, in ascending order, and a
 // history slot per candidate. Sorted rows let a rebuild carry histories over by a merge.
 #include <pebble/core/index_range.hpp>
+#include <pebble/core/lanes.hpp>
 #include <pebble/core/vec3.hpp>
 #include <pebble/neighbor/carry_history.hpp>
 #include <pebble/neighbor/cell_grid.hpp>
 #include <pebble/state/reorder.hpp>
 
 #include <algorithm>
+#include <bit>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -17,6 +19,15 @@ namespace pebble::neighbor {
 
 template <class History>
 class verlet_list {
+  /// The number type of the candidates' distance tests: a batch of lanes where the build has
+  /// them, one candidate at a time otherwise.
+#if PEBBLE_HAS_LANES
+  using number = lane::batch;
+#else
+  using number = double;
+#endif
+  static constexpr std::uint32_t width = lane::width<number>;
+
  public:
   /// Rebuilds the list for elements at `positions` with `radii`: a pair (i, j) is a candidate
   /// when its surface gap is below `skin` and j lies outside body_of(i), the elements that
@@ -43,36 +54,61 @@ class verlet_list {
     old_neighbor_.swap(neighbor_);
     old_history_.swap(history_);
     found_.resize(parts);
-    // First each piece finds the pairs of its elements with the half of their neighbourhood
-    // ahead of them (cell_grid::for_each_range_ahead: each pair once), each as (smaller,
-    // larger); then the pairs are counted into rows and placed; then each piece sorts its rows
-    // and carries their histories.
+    // The candidates' centres and radii in cell order, so that the ranges of the search read
+    // them contiguously, a batch of lanes at a time (core/lanes.hpp). The tail is padded with
+    // one batch of zeros: a range's last batch may read past its end, and its lanes there are
+    // dropped.
+    const std::uint32_t* order = grid_.cell_order().data();
+    for (auto* column : {&by_cell_x_, &by_cell_y_, &by_cell_z_, &by_cell_radius_})
+      column->assign(n + width, 0.0);
+    for (std::uint32_t k = 0; k < n; ++k) {
+      const vec3& x = positions[order[k]];
+      by_cell_x_[k] = x.x();
+      by_cell_y_[k] = x.y();
+      by_cell_z_[k] = x.z();
+      by_cell_radius_[k] = radii[order[k]];
+    }
+    // First each piece finds the pairs of the elements of its cells with the half of their
+    // neighbourhood ahead of them (cell_grid::for_each_cell_ahead: each pair once), each as
+    // (smaller, larger); then the pairs are counted into rows and placed; then each piece sorts
+    // its rows and carries their histories.
     auto find = [&](unsigned part) {
-      const index_range elements = share_of(n, parts, part);
       std::vector<std::uint64_t>& found = found_[part];
-      const std::uint32_t* order = grid_.cell_order().data();
       std::size_t used = 0;
-      for (std::uint32_t i = elements.first; i < elements.last; ++i) {
-        const vec3 xi = positions[i];
-        const double ri = radii[i];
-        const index_range own = body_of(i);
-        const std::uint32_t own_size = own.last - own.first;
-        grid_.for_each_range_ahead(i, xi, [&](std::uint32_t first, std::uint32_t last) {
-          if (found.size() < used + (last - first))
-            found.resize(std::max(2 * found.size(), used + (last - first)));
-          // Every candidate is written and kept by advancing `used` or not: most fail the
-          // distance, in no pattern a branch predictor learns. j - own.first wraps around
-          // below the body, so one comparison tests both of its ends.
-          std::uint64_t* out = found.data();
-          for (std::uint32_t k = first; k < last; ++k) {
-            const std::uint32_t j = order[k];
-            const double reach = ri + radii[j] + skin;
-            out[used] = std::uint64_t{std::min(i, j)} << 32 | std::max(i, j);
-            used += static_cast<std::size_t>((j - own.first >= own_size) &
-                                             ((positions[j] - xi).squaredNorm() < reach * reach));
-          }
-        });
-      }
+      grid_.for_each_cell_ahead(share_of(n, parts, part), [&](const cell_grid::cell_ahead& cell) {
+        for (std::uint32_t at = cell.members.first; at < cell.members.last; ++at) {
+          const std::uint32_t i = order[at];
+          const number x(by_cell_x_[at]), y(by_cell_y_[at]), z(by_cell_z_[at]);
+          const number ri(by_cell_radius_[at]), gap(skin);
+          const index_range own = body_of(i);
+          const std::uint32_t own_size = own.last - own.first;
+          const auto search = [&](std::uint32_t first, std::uint32_t last) {
+            if (found.size() < used + (last - first))
+              found.resize(std::max(2 * found.size(), used + (last - first)));
+            std::uint64_t* out = found.data();
+            for (std::uint32_t k = first; k < last; k += width) {
+              // The sums, in their order, of one pair's test: (xj - xi).squaredNorm() against
+              // (ri + rj + skin)^2.
+              const number dx = lane::load<number>(&by_cell_x_[k]) - x,
+                           dy = lane::load<number>(&by_cell_y_[k]) - y,
+                           dz = lane::load<number>(&by_cell_z_[k]) - z;
+              const number reach = ri + lane::load<number>(&by_cell_radius_[k]) + gap;
+              std::uint64_t hits = lane::bits(dx * dx + dy * dy + dz * dz < reach * reach) &
+                                   lane::first_lanes<number>(last - k);
+              for (; hits != 0; hits &= hits - 1) {
+                const std::uint32_t j =
+                    order[k + static_cast<std::uint32_t>(std::countr_zero(hits))];
+                // j - own.first wraps around below the body: one comparison tests both ends.
+                if (j - own.first >= own_size)
+                  out[used++] = std::uint64_t{std::min(i, j)} << 32 | std::max(i, j);
+              }
+            }
+          };
+          search(at + 1, cell.rest_end);
+          for (std::uint32_t r = 0; r < cell.row_count; ++r)
+            search(cell.rows[r].first, cell.rows[r].last);
+        }
+      });
       found.resize(used);
     };
     run(find);
@@ -127,13 +163,27 @@ class verlet_list {
     return true;
   }
 
-  std::size_t rows() const noexcept { return row_begin_.empty() ? 0 : row_begin_.size() - 1; }
-  std::uint32_t row_begin(std::uint32_t i) const noexcept { return row_begin_[i]; }
-  std::uint32_t row_end(std::uint32_t i) const noexcept { return row_begin_[i + 1]; }
-  std::uint32_t neighbor(std::uint32_t slot) const noexcept { return neighbor_[slot]; }
-  History& history(std::uint32_t slot) noexcept { return history_[slot]; }
-  const History& history(std::uint32_t slot) const noexcept { return history_[slot]; }
-  std::size_t size() const noexcept { return neighbor_.size(); }
+  std::size_t rows() const noexcept {
+    return row_begin_.empty() ? 0 : row_begin_.size() - 1;
+  }
+  std::uint32_t row_begin(std::uint32_t i) const noexcept {
+    return row_begin_[i];
+  }
+  std::uint32_t row_end(std::uint32_t i) const noexcept {
+    return row_begin_[i + 1];
+  }
+  std::uint32_t neighbor(std::uint32_t slot) const noexcept {
+    return neighbor_[slot];
+  }
+  History& history(std::uint32_t slot) noexcept {
+    return history_[slot];
+  }
+  const History& history(std::uint32_t slot) const noexcept {
+    return history_[slot];
+  }
+  std::size_t size() const noexcept {
+    return neighbor_.size();
+  }
 
   /// Renumbers the elements: element e becomes new_of_old[e] (a permutation covering at least
   /// the listed rows; the pairs of elements renumbered to state::dropped are dropped). The pairs
@@ -187,6 +237,8 @@ class verlet_list {
   std::vector<History> history_, old_history_;
   /// The pairs each piece found, (smaller << 32 | larger), before they are placed in rows.
   std::vector<std::vector<std::uint64_t>> found_;
+  /// The elements' centres and radii in the grid's cell order, padded by one batch.
+  std::vector<double> by_cell_x_, by_cell_y_, by_cell_z_, by_cell_radius_;
 };
 
 }  // namespace pebble::neighbor

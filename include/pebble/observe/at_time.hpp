@@ -18,11 +18,16 @@ class at_time {
 
   template <class Simulation>
   void operator()(Simulation& sim) {
-    // A part in 1e6 of a step of slack, as for every(): t = 0.05 is reached at the step that
-    // lands on it up to round-off.
-    if (done_ || sim.time() + 1e-6 * sim.time_step() < time_) return;
+    if (!due(sim)) return;
     done_ = true;
     action_(sim);
+  }
+  /// Whether a call now would run the action (observe/scheduled.hpp).
+  template <class Simulation>
+  bool due(const Simulation& sim) const noexcept {
+    // A part in 1e6 of a step of slack, as for every(): t = 0.05 is reached at the step that
+    // lands on it up to round-off.
+    return !done_ && sim.time() + 1e-6 * sim.time_step() >= time_;
   }
   bool done() const noexcept { return done_; }
 

@@ -20,11 +20,15 @@ class periodic {
   /// the scene.
   template <class Simulation>
   void operator()(Simulation& sim) {
-    // Steps rarely land exactly on a multiple of the interval; allow a part in 1e6 of a step.
-    const double slack = 1e-6 * sim.time_step();
-    if (sim.time() + slack < next_) return;
+    if (!due(sim)) return;
     f_(sim);
-    while (next_ <= sim.time() + slack) next_ = interval_ * static_cast<double>(++calls_);
+    while (next_ <= sim.time() + slack(sim)) next_ = interval_ * static_cast<double>(++calls_);
+  }
+
+  /// Whether a call now would call f (observe/scheduled.hpp).
+  template <class Simulation>
+  bool due(const Simulation& sim) const noexcept {
+    return sim.time() + slack(sim) >= next_;
   }
 
   F& observer() noexcept { return f_; }
@@ -38,6 +42,12 @@ class periodic {
   }
 
  private:
+  /// Steps rarely land exactly on a multiple of the interval; allow a part in 1e6 of a step.
+  template <class Simulation>
+  static double slack(const Simulation& sim) noexcept {
+    return 1e-6 * sim.time_step();
+  }
+
   double interval_;
   F f_;
   double next_ = 0;

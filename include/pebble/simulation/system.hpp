@@ -8,6 +8,8 @@
 #include <pebble/state/body_passes.hpp>
 
 #include <cstdint>
+#include <utility>
+#include <vector>
 
 namespace pebble::detail {
 
@@ -48,11 +50,21 @@ struct system {
   const vec3& gravity;
   Evaluate evaluate;  ///< evaluate(history_step): the loads of the current state
 
+  /// With DeferCorrections a correction is owed to the next move rather than run at once: the
+  /// next advance takes it in its own pass over the bodies (the two passes share the bodies'
+  /// state while it is cached, and one task instead of two); any other move, or settle(),
+  /// runs it first as a pass of its own. A caller that reads velocities between steps settles.
+  bool defer_corrections = false;
+  double owed_correction_ = 0;  ///< the half kick correct() deferred to the next move (public
+                                ///< only so that the moves stay an aggregate)
+
   void kick(double h) {
+    settle();
     for_bodies(work, bodies, [&](index_range r, unsigned) { bodies.kick(h, gravity, r); });
     ledger.account_kick(bodies, gravity, h);
   }
   void drift(double h) {
+    settle();
     const auto turn_and_move = [&] {
       for_bodies(work, bodies, [&](index_range r, unsigned) { bodies.drift(h, r); });
     };
@@ -67,6 +79,7 @@ struct system {
     move_walls(h);
   }
   void predict(double h) requires KeepsPreviousLoads {
+    settle();
     for_bodies(work, bodies, [&](index_range r, unsigned) { bodies.kick(h, gravity, r); });
   }
   void advance(double before, double drift_time, double after) {
@@ -76,9 +89,12 @@ struct system {
       if constexpr (KeepsPreviousLoads) predict(after);
     } else {
       const auto& reference = neighbors.reference_positions();
+      const double correction = std::exchange(owed_correction_, 0.0);
       for_bodies(work, bodies, [&](index_range r, unsigned t) {
         work.share(t).report =
-            state::advance_bodies<Lanes>(bodies, before, drift_time, after, gravity, reference, r);
+            correction != 0 ? corrected_advance(correction, before, drift_time, after, reference, r)
+                            : state::advance_bodies<Lanes>(bodies, before, drift_time, after,
+                                                           gravity, reference, r);
       });
       typename Bodies::advance_report moved;
       for (const auto& share : work.shares()) moved.merge(share.report);
@@ -93,11 +109,38 @@ struct system {
   }
   /// Loads at the current state; the contact histories advance by history_step (the time
   /// since the last evaluation, over which the last drift moved the positions).
-  void evaluate_loads(double history_step) { evaluate(history_step); }
+  void evaluate_loads(double history_step) {
+    settle();
+    evaluate(history_step);
+  }
   void correct(double h) requires KeepsPreviousLoads {
+    if constexpr (!Ledger::enabled) {  // the ledger records each kick as it is taken
+      if (defer_corrections) {
+        owed_correction_ = h;
+        return;
+      }
+    }
+    run_correction(h);
+  }
+  /// Runs the correction still owed, if any.
+  void settle() {
+    if constexpr (KeepsPreviousLoads)
+      if (owed_correction_ != 0) run_correction(std::exchange(owed_correction_, 0.0));
+  }
+
+ private:
+  void run_correction(double h) requires KeepsPreviousLoads {
     for_bodies(work, bodies,
                [&](index_range r, unsigned) { state::correct_kick<Lanes>(bodies, h, r); });
     ledger.account_kick(bodies, gravity, h);
+  }
+  auto corrected_advance(double correction, double before, double drift_time, double after,
+                         const std::vector<vec3>& reference, index_range r) noexcept {
+    if constexpr (KeepsPreviousLoads)
+      return state::correct_and_advance_bodies<Lanes>(bodies, correction, before, drift_time, after,
+                                                      gravity, reference, r);
+    else  // never called: only correct() owes a correction
+      return state::advance_bodies<Lanes>(bodies, before, drift_time, after, gravity, reference, r);
   }
 };
 

@@ -37,4 +37,33 @@ void correct_kick(Bodies& bodies, double h, index_range r) noexcept {
     bodies.kick_correction(h, r);
 }
 
+/// correct_kick(correction) and then advance_bodies over r, as one pass where the bodies have
+/// one (correct_and_advance, in lanes or not: each body's state is read once), else as the two
+/// passes in one task. Either way each body receives the operations of the two passes in their
+/// order, so the result is theirs to the bit (simulation/system.hpp, deferred corrections).
+template <bool Lanes, class Bodies>
+auto correct_and_advance_bodies(Bodies& bodies, double correction, double before, double drift_time,
+                                double after, const vec3& gravity,
+                                const std::vector<vec3>& reference, index_range r) noexcept {
+#if PEBBLE_HAS_LANES
+  if constexpr (Lanes && requires {
+                  correct_and_advance_in_lanes<true>(bodies, correction, before, drift_time, after,
+                                                     gravity, reference, r);
+                }) {
+    return correct_and_advance_in_lanes<true>(bodies, correction, before, drift_time, after,
+                                              gravity, reference, r);
+  } else
+#endif
+      if constexpr (!Lanes && requires {
+                      bodies.template correct_and_advance<true>(correction, before, drift_time,
+                                                                after, gravity, reference, r);
+                    }) {
+    return bodies.template correct_and_advance<true>(correction, before, drift_time, after, gravity,
+                                                     reference, r);
+  } else {
+    correct_kick<Lanes>(bodies, correction, r);
+    return advance_bodies<Lanes>(bodies, before, drift_time, after, gravity, reference, r);
+  }
+}
+
 }  // namespace pebble::state

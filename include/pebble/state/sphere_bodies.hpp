@@ -229,9 +229,23 @@ struct sphere_bodies {
   PEBBLE_HOT advance_report advance(double before, double drift_time, double after,
                                     const vec3& gravity, const std::vector<vec3>& reference,
                                     index_range r) noexcept {
+    return correct_and_advance<false>(0.0, before, drift_time, after, gravity, reference, r);
+  }
+  /// With Corrected, kick_correction(correction) and then advance, body by body in one pass:
+  /// the operations of the two passes in their order, without reading the state twice.
+  template <bool Corrected>
+  PEBBLE_HOT advance_report correct_and_advance(double correction, double before, double drift_time,
+                                                double after, const vec3& gravity,
+                                                const std::vector<vec3>& reference,
+                                                index_range r) noexcept
+      requires(KeepPreviousLoads || !Corrected) {
     double largest = 0, checksum = 0;
     const double spin_time = before + after;  // a sphere's orientation is not tracked
     for (std::uint32_t i = r.first; i < r.last; ++i) {
+      if constexpr (Corrected) {
+        velocity[i] += correction * inverse_mass[i] * (force[i] - previous.force[i]);
+        angular_velocity[i] += correction * inverse_inertia[i] * (torque[i] - previous.torque[i]);
+      }
       const vec3 a = gravity + inverse_mass[i] * force[i];
       const vec3 v = velocity[i] + before * a;
       position[i] += drift_time * v;

@@ -1,6 +1,7 @@
 #pragma once
-// The sphere body passes in lanes (core/lanes.hpp): sphere_bodies::advance and kick_correction
-// on `width` bodies at a time, for bundles with vector_contacts (config.hpp).
+// The sphere body passes in lanes (core/lanes.hpp): sphere_bodies::advance, kick_correction and
+// the two together (correct_and_advance) on `width` bodies at a time, for bundles with
+// vector_contacts (config.hpp).
 //
 // The bodies stay stored as arrays of 3-vectors, read as packed batches (state/packed_lanes.hpp).
 // Every update is component-wise and the same for x, y and z, so the batches need no
@@ -28,13 +29,12 @@ namespace pebble::state {
 
 #if PEBBLE_HAS_LANES
 
-/// sphere_bodies::advance over r, `width` bodies at a time.
-template <bool Keep>
-typename sphere_bodies<Keep>::advance_report advance_in_lanes(sphere_bodies<Keep>& bodies,
-                                                              double before, double drift_time,
-                                                              double after, const vec3& gravity,
-                                                              const std::vector<vec3>& reference,
-                                                              index_range r) noexcept {
+/// sphere_bodies::correct_and_advance over r, `width` bodies at a time.
+template <bool Corrected, bool Keep>
+typename sphere_bodies<Keep>::advance_report correct_and_advance_in_lanes(
+    sphere_bodies<Keep>& bodies, double correction, double before, double drift_time, double after,
+    const vec3& gravity, const std::vector<vec3>& reference, index_range r) noexcept
+    requires(Keep || !Corrected) {
   using namespace packed_lanes;
   packed g = repeated(gravity);
   const double spin_time = before + after;
@@ -47,6 +47,14 @@ typename sphere_bodies<Keep>::advance_report advance_in_lanes(sphere_bodies<Keep
     const packed reference_position = packed::load(reference, i);
     packed position = packed::load(bodies.position, i), velocity = packed::load(bodies.velocity, i);
     packed spin = packed::load(bodies.angular_velocity, i);
+    if constexpr (Corrected) {
+      const packed previous_force = packed::load(bodies.previous.force, i);
+      const packed previous_torque = packed::load(bodies.previous.torque, i);
+      for (std::size_t k = 0; k < 3; ++k) {
+        velocity.c[k] += correction * inverse_mass.c[k] * (force.c[k] - previous_force.c[k]);
+        spin.c[k] += correction * inverse_inertia.c[k] * (torque.c[k] - previous_torque.c[k]);
+      }
+    }
     [[maybe_unused]] packed drift_velocity, drift_spin;
     packed offset;
     for (std::size_t k = 0; k < 3; ++k) {
@@ -93,8 +101,20 @@ typename sphere_bodies<Keep>::advance_report advance_in_lanes(sphere_bodies<Keep
   typename sphere_bodies<Keep>::advance_report report{
       moved, std::isfinite(xsimd::hadd(checksum)) && std::isfinite(moved)};
   if (i < r.last)
-    report.merge(bodies.advance(before, drift_time, after, gravity, reference, {i, r.last}));
+    report.merge(bodies.template correct_and_advance<Corrected>(
+        correction, before, drift_time, after, gravity, reference, {i, r.last}));
   return report;
+}
+
+/// sphere_bodies::advance over r, `width` bodies at a time.
+template <bool Keep>
+typename sphere_bodies<Keep>::advance_report advance_in_lanes(sphere_bodies<Keep>& bodies,
+                                                              double before, double drift_time,
+                                                              double after, const vec3& gravity,
+                                                              const std::vector<vec3>& reference,
+                                                              index_range r) noexcept {
+  return correct_and_advance_in_lanes<false>(bodies, 0.0, before, drift_time, after, gravity,
+                                             reference, r);
 }
 
 /// sphere_bodies::kick_correction over r, `width` bodies at a time.
