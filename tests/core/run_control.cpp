@@ -3,6 +3,8 @@
 // allowed; one already met takes no step. step(n), which takes each step's kick correction
 // with the next step's advance, takes the steps of n calls of step() to the bit, for every
 // shape, on one and two threads, with and without the passes in lanes.
+#include <pebble/io/checkpoints.hpp>
+#include <pebble/observe/progress.hpp>
 #include <pebble/pebble.hpp>
 
 #include <doctest/doctest.h>
@@ -13,6 +15,7 @@
 #include <support/errors.hpp>
 #include <support/packed_box.hpp>
 #include <support/scenes.hpp>
+#include <vector>
 
 using namespace pebble;
 
@@ -49,6 +52,44 @@ void check_step_counts(unsigned threads) {
 }
 
 }  // namespace
+
+TEST_CASE(
+    "a run whose observers are scheduled calls them at the steps and states of one step at "
+    "a time") {
+  // The same observers run twice: as they are (scheduled: the run takes the steps between their
+  // calls as step(n)), and each wrapped in a lambda, which has no due() and so is called after
+  // every step of step(). Both must see the same steps and the same states, to the bit.
+  const test::glass_and_wall m;
+  using Sim = simulation<test::packed_config<shape::sphere>>;
+  struct call {
+    std::uint64_t steps;
+    std::uint64_t digest;
+    bool operator==(const call&) const = default;
+  };
+  const auto recorder = [](std::vector<call>& calls) {
+    return [&calls](const Sim& s) { calls.push_back({s.steps(), test::state_digest(s)}); };
+  };
+  auto scheduled = test::packed_box<test::packed_config<shape::sphere>>(m);
+  auto one_by_one = scheduled;
+  const double dt = scheduled.time_step();
+  std::vector<call> periodic_a, periodic_b, once_a, once_b;
+  auto every_a = every(7 * dt, recorder(periodic_a));
+  auto at_a = at(50.5 * dt, recorder(once_a));
+  static_assert(scheduled_observer<decltype(every_a), Sim> &&
+                scheduled_observer<decltype(at_a), Sim> && scheduled_observer<progress_line, Sim> &&
+                scheduled_observer<io::checkpoints<>, Sim>);
+  scheduled.run(120 * dt, every_a, at_a);
+  auto every_b = every(7 * dt, recorder(periodic_b));
+  auto at_b = at(50.5 * dt, recorder(once_b));
+  one_by_one.run(
+      120 * dt, [&](const Sim& s) { every_b(s); }, [&](const Sim& s) { at_b(s); });
+  CHECK(periodic_a.size() == 18);  // t = 0, 7 dt, ..., 119 dt
+  CHECK(periodic_a == periodic_b);
+  REQUIRE(once_a.size() == 1);
+  CHECK(once_a.front().steps == 51);
+  CHECK(once_a == once_b);
+  CHECK(test::state_digest(scheduled) == test::state_digest(one_by_one));
+}
 
 TEST_CASE_TEMPLATE("step(n) takes the steps of n calls of step(), to the bit", Shape, shape::sphere,
                    shape::axisymmetric_clump, shape::clump) {

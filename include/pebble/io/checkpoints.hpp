@@ -83,17 +83,22 @@ class checkpoints {
   /// writes a checkpoint when one is due.
   template <class Sim>
   void operator()(const Sim& sim) {
-    const auto now = clock::now();
     if (!started_) {
       started_ = true;
-      last_write_ = now;
+      last_write_ = clock::now();
       return;
     }
+    if (due(sim)) write(sim);
+  }
+
+  /// Whether a call now would write, or start the clock (observe/scheduled.hpp).
+  template <class Sim>
+  bool due(const Sim& sim) const {
+    if (!started_) return true;
     const bool by_steps = schedule_.every_steps > 0 && sim.steps() % schedule_.every_steps == 0;
-    const bool by_time =
-        schedule_.every_seconds > 0 &&
-        std::chrono::duration<double>(now - last_write_).count() >= schedule_.every_seconds;
-    if (by_steps || by_time) write(sim);
+    return by_steps || (schedule_.every_seconds > 0 &&
+                        std::chrono::duration<double>(clock::now() - last_write_).count() >=
+                            schedule_.every_seconds);
   }
 
   /// Writes a checkpoint of `sim` now and removes all but the newest `keep`.

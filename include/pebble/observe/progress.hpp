@@ -24,7 +24,7 @@ class progress_line {
 
   template <class Simulation>
   void operator()(const Simulation& sim) {
-    if (!out_ || sim.steps() % 64 != 0) return;  // the clock is read every 64 steps only
+    if (!due(sim)) return;
     const auto now = clock::now();
     if (!started_) {
       started_ = true;
@@ -46,6 +46,12 @@ class progress_line {
     last_steps_ = sim.steps();
     last_time_ = sim.time();
     ++lines_;
+  }
+
+  /// Whether a call now would read the clock: every 64 steps only (observe/scheduled.hpp).
+  template <class Simulation>
+  bool due(const Simulation& sim) const noexcept {
+    return out_ && sim.steps() % 64 == 0;
   }
 
   std::size_t lines() const noexcept { return lines_; }
