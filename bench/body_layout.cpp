@@ -167,7 +167,8 @@ struct store : start {
     b.torque = t;
     b.inverse_mass = inverse_mass;
     b.inverse_inertia = inverse_inertia;
-    b.drifted.motion.resize(bodies);
+    b.drifted.velocity.resize(bodies);
+    b.drifted.angular_velocity.resize(bodies);
     reference_positions = reference;
   }
   double advance(const vec3& gravity, bool lanes) {
@@ -241,7 +242,7 @@ const bool checked = [] {
     if (a.x[i] != b.x.at(i) || a.x[i] != c.x.at(i) || a.v[i] != c.v.at(i) || a.w[i] != c.w.at(i) ||
         a.drift_w[i] != c.drift_w.at(i) || a.x[i] != d.b.position[i] || a.x[i] != e.b.position[i] ||
         a.v[i] != e.b.velocity[i] || a.w[i] != e.b.angular_velocity[i] ||
-        a.drift_w[i] != e.b.drifted.motion[i].angular_velocity) {
+        a.drift_w[i] != e.b.drifted.angular_velocity[i]) {
       std::fprintf(stderr, "body_layout: the layouts disagree at body %zu\n", i);
       std::exit(1);
     }

@@ -134,7 +134,7 @@ class contact_pass {
                   Apart&& apart, Touching&& touching, RowDone&& row_done) const noexcept {
     const auto& x = bodies.element_positions();
     const auto& r = bodies.element_radii();
-    [[maybe_unused]] const state::drift_motion* drift = drift_of<SeparateDrift>(bodies);
+    [[maybe_unused]] const state::drift_view drift = drift_of<SeparateDrift>(bodies);
     for (std::uint32_t ei = rows.first; ei < rows.last; ++ei) {
       const std::uint32_t begin = pair_list.row_begin(ei), end = pair_list.row_end(ei);
       if (begin == end) continue;
@@ -144,8 +144,8 @@ class contact_pass {
       vec3 vi = bodies.velocity[bi], wi = bodies.angular_velocity[bi];
       vec3 drift_vi = vec3::Zero(), drift_wi = vec3::Zero();  // read with SeparateDrift only
       if constexpr (SeparateDrift) {
-        drift_vi = drift[bi].velocity;
-        drift_wi = drift[bi].angular_velocity;
+        drift_vi = drift.velocity[bi];
+        drift_wi = drift.angular_velocity[bi];
       }
       const double ri = r[ei], inv_mi = bodies.inverse_mass[bi];
       [[maybe_unused]] const double share_i = rolling_share(shares, bi);
@@ -168,8 +168,8 @@ class contact_pass {
             levers_of_pair<SingleElement>(g, ri, rj, xi, centre_i, bodies.position[bj]);
         vec3 drift_vj = vec3::Zero(), drift_wj = vec3::Zero();
         if constexpr (SeparateDrift) {
-          drift_vj = drift[bj].velocity;
-          drift_wj = drift[bj].angular_velocity;
+          drift_vj = drift.velocity[bj];
+          drift_wj = drift.angular_velocity[bj];
         }
         contact_frame frame = frame_of_pair<Rolling, SeparateDrift>(
             g, levers, vi, wi, bodies.velocity[bj], bodies.angular_velocity[bj], drift_vi, drift_wi,

@@ -18,11 +18,11 @@ namespace pebble::detail {
 
 /// The bodies' velocities of the last drift, or none without SeparateDrift.
 template <bool SeparateDrift, class Bodies>
-const state::drift_motion* drift_of([[maybe_unused]] const Bodies& bodies) noexcept {
+state::drift_view drift_of([[maybe_unused]] const Bodies& bodies) noexcept {
   if constexpr (SeparateDrift)
     return bodies.drift_motions();
   else
-    return nullptr;
+    return {};
 }
 
 /// Two element spheres' centre offset x_j - x_i, its square, and whether they overlap: the test

@@ -143,7 +143,7 @@ class pair_lanes {
   template <class Bodies, class PairList>
   struct sources {
     const Bodies& bodies;
-    const state::drift_motion* drift;  ///< with SeparateDrift only
+    state::drift_view drift;  ///< with SeparateDrift only
     const rolling_shares& shares;
     PairList& pair_list;
   };
@@ -191,10 +191,10 @@ class pair_lanes {
           centre_j.put(l, bodies.position[bj]);
         }
         if constexpr (SeparateDrift) {
-          drift_velocity_i.put(l, from.drift[bi].velocity);
-          drift_spin_i.put(l, from.drift[bi].angular_velocity);
-          drift_velocity_j.put(l, from.drift[bj].velocity);
-          drift_spin_j.put(l, from.drift[bj].angular_velocity);
+          drift_velocity_i.put(l, from.drift.velocity[bi]);
+          drift_spin_i.put(l, from.drift.angular_velocity[bi]);
+          drift_velocity_j.put(l, from.drift.velocity[bj]);
+          drift_spin_j.put(l, from.drift.angular_velocity[bj]);
         }
         if constexpr (rolling::uses_contact_counts<Rolling>) {
           share_i.v[l] = from.shares[bi];

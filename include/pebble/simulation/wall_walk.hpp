@@ -128,10 +128,10 @@ class wall_walk {
     if constexpr (rolling::uses_contact_counts<Rolling>) frame.shared_inverse_inertia = shares[b];
     if constexpr (rolling::uses_arm_lengths<Rolling>) frame.arm_length_i = arm.norm();
     if constexpr (SeparateDrift) {
-      const state::drift_motion* drift = drift_of<SeparateDrift>(bodies);
+      const state::drift_view drift = drift_of<SeparateDrift>(bodies);
       frame.drift_velocity =
-          drift[b].velocity + drift[b].angular_velocity.cross(arm) - wall_velocity;
-      frame.drift_angular_velocity_i = drift[b].angular_velocity;
+          drift.velocity[b] + drift.angular_velocity[b].cross(arm) - wall_velocity;
+      frame.drift_angular_velocity_i = drift.angular_velocity[b];
     }
     return touching(history, frame, wall_point{arm, point, wall_velocity}, b);
   }

@@ -244,9 +244,7 @@ struct clump_bodies {
   }
 
   /// The velocities that moved the positions in the last drift (kept when separate_drift).
-  const drift_motion* drift_motions() const noexcept requires separate_drift {
-    return drifted.motion.data();
-  }
+  drift_view drift_motions() const noexcept requires separate_drift { return drifted.view(); }
 
   vec3 angular_velocity_of(std::uint32_t b) const noexcept {
     return rotation::angular_velocity(orientation[b], angular_momentum[b], inverse_inertia(b));
@@ -392,7 +390,7 @@ struct clump_bodies {
                 element_radius.size() == elements && element_body.size() == elements;
     if constexpr (KeepPreviousLoads)
       same = same && previous.force.size() == n && previous.torque.size() == n &&
-             drifted.motion.size() == n;
+             drifted.velocity.size() == n && drifted.angular_velocity.size() == n;
     a.require(same, "the clumps' arrays differ in length");
     a.require(element_begin.front() == 0 && element_begin.back() == elements,
               "the clumps' element ranges do not cover the elements");

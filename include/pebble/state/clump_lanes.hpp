@@ -151,24 +151,21 @@ PEBBLE_HOT void advance_turned_in_lanes(clump_bodies<Shape, Rotation, Keep>& bod
   typename form::frame frame = form::frame_of(bodies.orientation, i);
   typename form::inverse_inertia inv = form::inverse_of(bodies, i);
   clump_lanes::lanes_vector spin = traits::velocity_in(frame, vectors(momentum), inv);
-  alignas(64) double kept[form::kept * width], w[3][width], drift_w[3][width], v[3 * width];
+  alignas(64) double kept[form::kept * width], w[3][width], drift_w[3][width];
   form::keep(frame, kept);
   for (int k = 0; k < 3; ++k) spin.c[k].store_aligned(w[k]);
   if constexpr (clump_bodies<Shape, Rotation, Keep>::separate_drift) {
     clump_lanes::lanes_vector drift_spin = traits::velocity_in(frame, vectors(half_momentum), inv);
     for (int k = 0; k < 3; ++k) drift_spin.c[k].store_aligned(drift_w[k]);
-    half.packed_records<3>::store(v);
+    half.store(bodies.drifted.velocity, i);
   }
   // Body by body, from what the lanes computed (stored whole and read in parts, which the
   // stores forward).
   for (std::size_t l = 0; l < width; ++l) {
     const std::uint32_t b = i + static_cast<std::uint32_t>(l);
     if constexpr (clump_bodies<Shape, Rotation, Keep>::separate_drift) {
-      drift_motion& m = bodies.drifted.motion[b];
-      for (Eigen::Index k = 0; k < 3; ++k) {
-        m.velocity[k] = v[3 * l + static_cast<std::size_t>(k)];
-        m.angular_velocity[k] = drift_w[k][l];
-      }
+      vec3& drift_spin_of_body = bodies.drifted.angular_velocity[b];
+      for (Eigen::Index k = 0; k < 3; ++k) drift_spin_of_body[k] = drift_w[k][l];
     }
     vec3& spin_of_body = bodies.angular_velocity[b];
     for (Eigen::Index k = 0; k < 3; ++k) spin_of_body[k] = w[k][l];

@@ -28,30 +28,52 @@ struct previous_loads {
 template <>
 struct previous_loads<false> {};
 
+/// One body's v and w in the last drift, as checkpoints store them.
+struct drift_motion {
+  vec3 velocity, angular_velocity;
+};
+/// The bodies' drift velocities, by body index (none without separate drift).
+struct drift_view {
+  const vec3* velocity = nullptr;
+  const vec3* angular_velocity = nullptr;
+};
+
 /// The velocities of the last drift, kept only by integrators that predict the velocities at
 /// which loads are evaluated (those that keep the previous loads): the contact springs advance
 /// with the velocities that moved the positions, not the predicted ones. Other integrators
 /// drift with the velocities they evaluate at.
-/// One body's v and w in the last drift, side by side: a contact reads both of its partner.
-struct drift_motion {
-  vec3 velocity, angular_velocity;
-};
+/// v and w of the last drift in arrays of their own, as the bodies' velocities are, so that the
+/// body passes in lanes store them as packed batches (state/sphere_lanes.hpp).
 template <bool Keep>
 struct drift_velocities {
-  std::vector<drift_motion> motion;
+  std::vector<vec3> velocity, angular_velocity;
 
+  /// Checkpoints hold each body's v and w side by side (the layout before the two arrays).
   template <class Archive>
   void persist(Archive& a) {
+    std::vector<drift_motion> motion;
+    if constexpr (!Archive::loading) {
+      motion.resize(velocity.size());
+      for (std::size_t i = 0; i < motion.size(); ++i)
+        motion[i] = {velocity[i], angular_velocity[i]};
+    }
     a(motion);
+    if constexpr (Archive::loading) {
+      velocity.resize(motion.size());
+      angular_velocity.resize(motion.size());
+      for (std::size_t i = 0; i < motion.size(); ++i) {
+        velocity[i] = motion[i].velocity;
+        angular_velocity[i] = motion[i].angular_velocity;
+      }
+    }
   }
 
-  /// Stores body i's drift velocities member by member: assigning a braced drift_motion built
-  /// a temporary and copied it (2 % of the instructions of a step of bench/lammps/'s pour).
   void record(std::uint32_t i, const vec3& v, const vec3& w) noexcept {
-    drift_motion& m = motion[i];
-    m.velocity = v;
-    m.angular_velocity = w;
+    velocity[i] = v;
+    angular_velocity[i] = w;
   }
+  /// What a contact reads of its bodies' drift velocities.
+  drift_view view() const noexcept { return {velocity.data(), angular_velocity.data()}; }
 };
 template <>
 struct drift_velocities<false> {};
@@ -63,7 +85,9 @@ void reorder_loads(const std::vector<std::uint32_t>& old_of_new, std::vector<vec
                    std::vector<vec3>& torque, previous_loads<Keep>& previous,
                    drift_velocities<Keep>& drifted) {
   reorder(old_of_new, force, torque);
-  if constexpr (Keep) reorder(old_of_new, previous.force, previous.torque, drifted.motion);
+  if constexpr (Keep)
+    reorder(old_of_new, previous.force, previous.torque, drifted.velocity,
+            drifted.angular_velocity);
 }
 
 /// A new body's loads start at zero; its drift velocities are its velocities.
@@ -75,7 +99,8 @@ void add_loads(std::vector<vec3>& force, std::vector<vec3>& torque, previous_loa
   if constexpr (Keep) {
     previous.force.push_back(vec3::Zero());
     previous.torque.push_back(vec3::Zero());
-    drifted.motion.push_back({v, w});
+    drifted.velocity.push_back(v);
+    drifted.angular_velocity.push_back(w);
   }
 }
 
@@ -121,7 +146,7 @@ struct sphere_bodies {
                 inverse_inertia.size() == n && material.size() == n;
     if constexpr (KeepPreviousLoads)
       same = same && previous.force.size() == n && previous.torque.size() == n &&
-             drifted.motion.size() == n;
+             drifted.velocity.size() == n && drifted.angular_velocity.size() == n;
     a.require(same, "the spheres' arrays differ in length");
   }
 
@@ -166,9 +191,7 @@ struct sphere_bodies {
   double moment_of_inertia(std::uint32_t b) const noexcept { return 1 / inverse_inertia[b]; }
 
   /// The velocities that moved the positions in the last drift (kept when separate_drift).
-  const drift_motion* drift_motions() const noexcept requires separate_drift {
-    return drifted.motion.data();
-  }
+  drift_view drift_motions() const noexcept requires separate_drift { return drifted.view(); }
 
   const vec3& angular_velocity_of(std::uint32_t b) const noexcept { return angular_velocity[b]; }
   void refresh_angular_velocities() noexcept {}  // w is the state itself

@@ -80,19 +80,8 @@ typename sphere_bodies<Keep>::advance_report correct_and_advance_in_lanes(
     const batch dx = component<0>(offset), dy = component<1>(offset), dz = component<2>(offset);
     largest = xsimd::max(largest, (dx * dx + dy * dy) + dz * dz);
     if constexpr (sphere_bodies<Keep>::separate_drift) {
-      alignas(64) double v[3 * width], w[3 * width];
-      for (std::size_t k = 0; k < 3; ++k) {
-        drift_velocity.c[k].store_aligned(v + k * width);
-        drift_spin.c[k].store_aligned(w + k * width);
-      }
-      // Copied double by double: a vector read across two batch stores would wait for both.
-      for (std::size_t l = 0; l < width; ++l) {
-        drift_motion& m = bodies.drifted.motion[i + l];
-        for (Eigen::Index a = 0; a < 3; ++a) {
-          m.velocity[a] = v[3 * l + static_cast<std::size_t>(a)];
-          m.angular_velocity[a] = w[3 * l + static_cast<std::size_t>(a)];
-        }
-      }
+      drift_velocity.store(bodies.drifted.velocity, i);
+      drift_spin.store(bodies.drifted.angular_velocity, i);
     }
   }
   alignas(64) double largest_of_lane[width];
