@@ -295,9 +295,9 @@ class simulation {
   /// before the first step and after every step; see pebble::every. An observer that takes the
   /// simulation by non-const reference may change the scene (open a gate, remove or insert
   /// particles, start a motion); the change takes effect from the next step. When every
-  /// observer says when it is next due (pebble::every and pebble::at do: a member due(sim)
-  /// that reads only the time and the step count), the steps between their calls are taken as
-  /// step(n) takes them, and observers not due are not called.
+  /// observer says when it is next due (observe/scheduled.hpp: every, at, progress_line and
+  /// io::checkpoints do), the steps between their calls are taken as step(n) takes them, and
+  /// observers not due are not called.
   template <class... Observers>
   void run(double duration, Observers&&... observers) {
     prepare();

@@ -50,9 +50,9 @@ struct system {
   const vec3& gravity;
   Evaluate evaluate;  ///< evaluate(history_step): the loads of the current state
 
-  /// With DeferCorrections a correction is owed to the next move rather than run at once: the
-  /// next advance takes it in its own pass over the bodies (the two passes share the bodies'
-  /// state while it is cached, and one task instead of two); any other move, or settle(),
+  /// With defer_corrections a correction is owed to the next move rather than run at once: the
+  /// next advance takes it in the same task, and where the bodies have such a pass in the same
+  /// pass, each body's state read once (state/body_passes.hpp); any other move, or settle(),
   /// runs it first as a pass of its own. A caller that reads velocities between steps settles.
   bool defer_corrections = false;
   double owed_correction_ = 0;  ///< the half kick correct() deferred to the next move (public
@@ -91,10 +91,7 @@ struct system {
       const auto& reference = neighbors.reference_positions();
       const double correction = std::exchange(owed_correction_, 0.0);
       for_bodies(work, bodies, [&](index_range r, unsigned t) {
-        work.share(t).report =
-            correction != 0 ? corrected_advance(correction, before, drift_time, after, reference, r)
-                            : state::advance_bodies<Lanes>(bodies, before, drift_time, after,
-                                                           gravity, reference, r);
+        work.share(t).report = advance_share(correction, before, drift_time, after, reference, r);
       });
       typename Bodies::advance_report moved;
       for (const auto& share : work.shares()) moved.merge(share.report);
@@ -134,13 +131,15 @@ struct system {
                [&](index_range r, unsigned) { state::correct_kick<Lanes>(bodies, h, r); });
     ledger.account_kick(bodies, gravity, h);
   }
-  auto corrected_advance(double correction, double before, double drift_time, double after,
-                         const std::vector<vec3>& reference, index_range r) noexcept {
+  /// The fused pass over a share r, taking first the correction owed, if any (not zero).
+  typename Bodies::advance_report advance_share(double correction, double before, double drift_time,
+                                                double after, const std::vector<vec3>& reference,
+                                                index_range r) noexcept {
     if constexpr (KeepsPreviousLoads)
-      return state::correct_and_advance_bodies<Lanes>(bodies, correction, before, drift_time, after,
-                                                      gravity, reference, r);
-    else  // never called: only correct() owes a correction
-      return state::advance_bodies<Lanes>(bodies, before, drift_time, after, gravity, reference, r);
+      if (correction != 0)
+        return state::correct_and_advance_bodies<Lanes>(bodies, correction, before, drift_time,
+                                                        after, gravity, reference, r);
+    return state::advance_bodies<Lanes>(bodies, before, drift_time, after, gravity, reference, r);
   }
 };
 
