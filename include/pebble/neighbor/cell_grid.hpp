@@ -63,11 +63,9 @@ class cell_grid {
     }
     for (std::size_t c = 0; c < cells; ++c) cell_begin_[c + 1] += cell_begin_[c];
     sorted_.resize(n);
-    slot_.resize(n);
     fill_.assign(cell_begin_.begin(), cell_begin_.end() - 1);
     for (std::size_t i = 0; i < n; ++i) {
-      slot_[i] = fill_[cell_of_[i]]++;
-      sorted_[slot_[i]] = static_cast<std::uint32_t>(i);
+      sorted_[fill_[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
     }
   }
 
@@ -135,7 +133,6 @@ class cell_grid {
   std::array<int, 3> rank_{0, 1, 2};
   std::array<int, 3> dims_{1, 1, 1};  ///< cells along each rank's axis
   std::vector<std::uint32_t> cell_begin_, cell_of_, sorted_, fill_;
-  std::vector<std::uint32_t> slot_;  ///< where each point lies in sorted_
 };
 
 }  // namespace pebble::neighbor

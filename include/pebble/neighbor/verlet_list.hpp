@@ -59,8 +59,10 @@ class verlet_list {
     // one batch of zeros: a range's last batch may read past its end, and its lanes there are
     // dropped.
     const std::uint32_t* order = grid_.cell_order().data();
-    for (auto* column : {&by_cell_x_, &by_cell_y_, &by_cell_z_, &by_cell_radius_})
-      column->assign(n + width, 0.0);
+    for (auto* column : {&by_cell_x_, &by_cell_y_, &by_cell_z_, &by_cell_radius_}) {
+      column->resize(n + width);
+      std::fill(column->begin() + n, column->end(), 0.0);
+    }
     for (std::uint32_t k = 0; k < n; ++k) {
       const vec3& x = positions[order[k]];
       by_cell_x_[k] = x.x();

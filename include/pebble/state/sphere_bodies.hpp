@@ -41,9 +41,9 @@ struct drift_view {
 /// The velocities of the last drift, kept only by integrators that predict the velocities at
 /// which loads are evaluated (those that keep the previous loads): the contact springs advance
 /// with the velocities that moved the positions, not the predicted ones. Other integrators
-/// drift with the velocities they evaluate at.
-/// v and w of the last drift in arrays of their own, as the bodies' velocities are, so that the
-/// body passes in lanes store them as packed batches (state/sphere_lanes.hpp).
+/// drift with the velocities they evaluate at. v and w are arrays of their own, as the bodies'
+/// velocities are, so that the body passes in lanes store them as packed batches
+/// (state/sphere_lanes.hpp).
 template <bool Keep>
 struct drift_velocities {
   std::vector<vec3> velocity, angular_velocity;
